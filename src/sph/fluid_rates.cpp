@@ -82,9 +82,13 @@ struct FieldPointers {
 // What a loop carries beyond the plain pair terms: nothing; per-particle viscosity alphas (the
 // switch); or those and the ring or shell weights with their energy correction.
 enum Extras : int { kNoExtras = 0, kSwitchAlphas = 1, kRingsAndShells = 2 };
+// How a pair of two materials is treated: as any pair, or by the acoustic Riemann problem between
+// them with the standard or the volume-weighted pressure term (PairForm::kInterfaceRiemann,
+// kInterfaceVolume).
+enum Interface : int { kPlainPairs = 0, kRiemannPairs = 1, kVolumePairs = 2 };
 
 template <KernelType kType, int kDim, bool kHalf, bool kHeat, int kExtras, bool kVolume,
-          bool kInterface>
+          int kInterface>
 void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
                     const ViscosityParameters& viscosity, double* __restrict ax,
                     double* __restrict ay, double* __restrict az, double* __restrict density_rate,
@@ -192,13 +196,12 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
       PairRates rates = FluidPairRatesOf<kHeat, kExtended, kVolume>(particle_i, particle_j, r2,
                                                                     v_dot_x, hbar, gradient_factor,
                                                                     inverse_denominator, viscosity);
-      // A pair of two materials (kInterface): the acoustic Riemann problem along x_ij gives p*
-      // and u*; what the pair's rates become, and, with rings or shells, the share of the
-      // whole-mass energy exchange that the correction G would have returned (below).
-      bool cross = false;
+      // A pair of two materials (kRiemannPairs, kVolumePairs): the acoustic Riemann problem along
+      // x_ij gives p* and u*; what the pair's rates become, and, with rings or shells, the share
+      // of the whole-mass energy exchange that the correction G would have returned (below).
+      const bool cross = kInterface != kPlainPairs && material[j] != material_i;
       double interface_leftover = 0.0;
-      if constexpr (kInterface) {
-        cross = material[j] != material_i;
+      if constexpr (kInterface != kPlainPairs) {
         const double inverse_r = hbar * inverse;  // 1 / r
         const double vi_dot_d = vxi * dx + vyi * dy + vzi * dz;
         const double u_i = vi_dot_d * inverse_r, u_j = (vi_dot_d - v_dot_x) * inverse_r;
@@ -208,14 +211,18 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
         const double rho2_j = particle_j.density * particle_j.density;
         const double inverse_both = 1.0 / ((z_i + z_j) * rho2_i * rho2_j);
         const double inverse_z = rho2_i * rho2_j * inverse_both;
-        const double inverse_rho2_sum = (rho2_i + rho2_j) * (z_i + z_j) * inverse_both;
+        // p* times 1/rho_i^2 + 1/rho_j^2 (kRiemannPairs) or 2 / (rho_i rho_j) (kVolumePairs).
+        const double pressure_weight =
+            (kInterface == kVolumePairs ? 2.0 * particle_i.density * particle_j.density
+                                        : rho2_i + rho2_j) *
+            (z_i + z_j) * inverse_both;
         const double p_star_raw =
             (z_i * particle_j.pressure + z_j * particle_i.pressure + z_i * z_j * (u_j - u_i)) *
             inverse_z;
         const double p_star = p_star_raw > 0.0 ? p_star_raw : 0.0;  // no tension across
         const double u_star =
             (z_i * u_i + z_j * u_j + particle_j.pressure - particle_i.pressure) * inverse_z;
-        const double pair_pressure = p_star * inverse_rho2_sum;
+        const double pair_pressure = p_star * pressure_weight;
         const double grad_r = gradient_factor * r;  // grad_i W . x_ij / r
         const double half_viscous_work = 0.5 * rates.viscous * gradient_factor * v_dot_x;
         const double force_factor = pair_pressure + rates.viscous;
@@ -299,7 +306,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
 
 // The loop with the extras the state needs: ring or shell weights in the axisymmetric and
 // spherical forms (1D and 2D only), switch alphas with -sph_av_switch, else none.
-template <KernelType kType, int kDim, bool kHalf, bool kHeat, bool kVolume, bool kInterface>
+template <KernelType kType, int kDim, bool kHalf, bool kHeat, bool kVolume, int kInterface>
 void FluidRatesLoopForExtras(const Particles& p, const NeighbourList& list,
                              const ViscosityParameters& viscosity, double* ax, double* ay,
                              double* az, double* density_rate, double* energy_rate,
@@ -320,7 +327,7 @@ void FluidRatesLoopForExtras(const Particles& p, const NeighbourList& list,
   }
 }
 
-template <KernelType kType, bool kHalf, bool kHeat, bool kVolume, bool kInterface>
+template <KernelType kType, bool kHalf, bool kHeat, bool kVolume, int kInterface>
 void FluidRatesLoopForDim(int dim, const Particles& p, const NeighbourList& list,
                           const ViscosityParameters& viscosity, double* ax, double* ay, double* az,
                           double* density_rate, double* energy_rate, double* max_mu) {
@@ -335,24 +342,24 @@ void FluidRatesLoopForDim(int dim, const Particles& p, const NeighbourList& list
         p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
 }
 
-// kInterface has no artificial heat (the caller refuses the combination).
-template <KernelType kType, bool kVolume, bool kInterface>
+// An interface treatment has no artificial heat (the caller refuses the combination).
+template <KernelType kType, bool kVolume, int kInterface>
 void FluidRatesLoopForKernel(int dim, const Particles& p, const NeighbourList& list,
                              const ViscosityParameters& viscosity, double* ax, double* ay,
                              double* az, double* density_rate, double* energy_rate,
                              double* max_mu) {
-  const bool heat = !kInterface && viscosity.heat > 0.0;
+  const bool heat = kInterface == kPlainPairs && viscosity.heat > 0.0;
   if (list.half && !heat)
     FluidRatesLoopForDim<kType, true, false, kVolume, kInterface>(
         dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
   if (list.half && heat)
-    FluidRatesLoopForDim<kType, true, !kInterface, kVolume, kInterface>(
+    FluidRatesLoopForDim<kType, true, kInterface == kPlainPairs, kVolume, kInterface>(
         dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
   if (!list.half && !heat)
     FluidRatesLoopForDim<kType, false, false, kVolume, kInterface>(
         dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
   if (!list.half && heat)
-    FluidRatesLoopForDim<kType, false, !kInterface, kVolume, kInterface>(
+    FluidRatesLoopForDim<kType, false, kInterface == kPlainPairs, kVolume, kInterface>(
         dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
 }
 
@@ -403,7 +410,7 @@ void SummationDensityForDim(int dim, const Particles& p, const NeighbourList& li
   }
 }
 
-template <bool kVolume, bool kInterface>
+template <bool kVolume, int kInterface>
 void FluidRatesForForm(const Particles& particles, const NeighbourList& list, KernelType kernel,
                        const ViscosityParameters& viscosity, FluidRates* rates) {
   if (kernel == KernelType::kCubicSpline) {
@@ -441,13 +448,65 @@ void ComputeFluidRates(const Particles& particles, const NeighbourList& list, Ke
     field->assign(n, 0.0);
   }
   if (form == PairForm::kVolume) {
-    FluidRatesForForm<true, false>(particles, list, kernel, viscosity, rates);
+    FluidRatesForForm<true, kPlainPairs>(particles, list, kernel, viscosity, rates);
   } else if (form == PairForm::kInterfaceRiemann) {
-    FluidRatesForForm<false, true>(particles, list, kernel, viscosity, rates);
+    FluidRatesForForm<false, kRiemannPairs>(particles, list, kernel, viscosity, rates);
+  } else if (form == PairForm::kInterfaceVolume) {
+    FluidRatesForForm<false, kVolumePairs>(particles, list, kernel, viscosity, rates);
   } else {
-    FluidRatesForForm<false, false>(particles, list, kernel, viscosity, rates);
+    FluidRatesForForm<false, kPlainPairs>(particles, list, kernel, viscosity, rates);
   }
   AddGeometricSources(particles, rates);
+}
+
+void AddOutsidePressure(const Particles& particles, const NeighbourList& list, KernelType kernel,
+                        PairForm form, double outside_pressure, const std::vector<char>& near_open,
+                        FluidRates* rates, std::array<std::vector<double>, 3>* added) {
+  const std::size_t n_owned = list.n_owned();
+  for (auto& component : *added) component.assign(n_owned, 0.0);
+  std::vector<double> area_masses;
+  const double* mass = PairMasses(particles, &area_masses);
+  const Kernel w{kernel, particles.dim};
+  const double* x[3] = {particles.x.data(), particles.y.data(), particles.z.data()};
+  const auto& h = particles.smoothing_length;
+  const auto& rho = particles.density;
+  const auto& material = particles.material;
+  // The pair's weight w_ij of the pressure terms (see the header).
+  auto weight = [&](std::size_t i, std::size_t j) {
+    if (form == PairForm::kVolume) {
+      const double v_i = mass[i] / rho[i], v_j = mass[j] / rho[j];
+      return (v_i * v_i + v_j * v_j) / (mass[i] * mass[j]);
+    }
+    if (form == PairForm::kInterfaceVolume && material[i] != material[j]) {
+      return 2.0 / (rho[i] * rho[j]);
+    }
+    return 1.0 / (rho[i] * rho[i]) + 1.0 / (rho[j] * rho[j]);
+  };
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    const bool mark_i = near_open[i] != 0;
+    for (std::int64_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+      const std::size_t j = static_cast<std::size_t>(list.indices[k]);
+      const bool mark_j = list.half && j < n_owned && near_open[j] != 0;
+      if (!mark_i && !mark_j) continue;
+      double d[3] = {0, 0, 0}, r2 = 0.0;
+      for (int axis = 0; axis < particles.dim; ++axis) {
+        d[axis] = x[axis][i] - x[axis][j];
+        r2 += d[axis] * d[axis];
+      }
+      const double hbar = 0.5 * (h[i] + h[j]);
+      if (!(r2 > 0.0) || r2 >= kKernelSupport * kKernelSupport * hbar * hbar) continue;
+      // p_o w_ij grad_i W_ij, times m_j on i and -m_i on j.
+      const double factor = outside_pressure * weight(i, j) * w.GradientFactor(std::sqrt(r2), hbar);
+      for (int axis = 0; axis < particles.dim; ++axis) {
+        if (mark_i) (*added)[axis][i] += mass[j] * factor * d[axis];
+        if (mark_j) (*added)[axis][j] -= mass[i] * factor * d[axis];
+      }
+    }
+  }
+  std::vector<double>* acceleration[3] = {&rates->ax, &rates->ay, &rates->az};
+  for (int axis = 0; axis < particles.dim; ++axis) {
+    for (std::size_t i = 0; i < n_owned; ++i) (*acceleration[axis])[i] += (*added)[axis][i];
+  }
 }
 
 void ComputeSummationDensity(const Particles& particles, const NeighbourList& list,

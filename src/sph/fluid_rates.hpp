@@ -2,6 +2,7 @@
 // dimension) around FluidPairRates, and the summation density. Not collective; ghosts must be
 // current. Accepts a half list (each pair once, both sides updated) or a full list.
 #pragma once
+#include <array>
 #include <vector>
 
 #include "sph/fluid_pair.hpp"
@@ -26,7 +27,21 @@ namespace undex::sph {
 // contact velocity of the acoustic Riemann problem between them along the line of centres
 // (Godunov SPH, Parshikov & Medin 2002, J. Comput. Phys. 180): force p*(1/rho_i^2 + 1/rho_j^2),
 // work and continuity with each side's velocity relative to u*. No artificial heat with it.
-enum class PairForm : int { kStandard = 0, kVolume = 1, kInterfaceRiemann = 2 };
+// kInterfaceVolume: the same Riemann pairs with the volume-weighted pressure term 2 p* / (rho_i
+// rho_j) for p* (1/rho_i^2 + 1/rho_j^2) (the weighting of Colagrossi & Landrini 2003, J. Comput.
+// Phys. 191, eq. 8): each side's pressure gradient is then sum_j V_j (...) grad W / rho_i, so air
+// on water at one lattice spacing is in equilibrium under a uniform pressure with continuity
+// density, in every geometry, and de_i = (p* / rho_i^2) drho_i holds pair by pair. Through u*
+// the water's continuity does not feel the air's motion (the plain volume-weighted terms, with
+// v_j in the water's continuity, make the first air rows oscillate against the water's bulk
+// modulus, c_eff = sqrt(rho_w c_w^2 / rho_a) ~ 40 km/s, far beyond the CFL step). No
+// artificial heat with either.
+enum class PairForm : int {
+  kStandard = 0,
+  kVolume = 1,
+  kInterfaceRiemann = 2,
+  kInterfaceVolume = 3
+};
 
 // Rates of every particle (owned and ghost; only owned entries are complete).
 struct FluidRates {
@@ -37,6 +52,19 @@ struct FluidRates {
 void ComputeFluidRates(const Particles& particles, const NeighbourList& list, KernelType kernel,
                        const ViscosityParameters& viscosity, FluidRates* rates,
                        PairForm form = PairForm::kStandard);
+
+// The pressure p_o outside the open sides of the domain: the particles marked in `near_open`
+// (owned, within the support of an open side) get the gauge form of their pressure force,
+//   a_i += p_o sum_j m_j w_ij grad_i W_ij,   w_ij = 1/rho_i^2 + 1/rho_j^2 (the form's weight:
+//   2 / (rho_i rho_j) for a two-material pair of kInterfaceVolume, (V_i^2 + V_j^2) / (m_i m_j)
+//   for kVolume),
+// i.e. their pair terms with p - p_o for p, which the missing outside neighbours would have
+// balanced; in the interior that sum vanishes to the discretisation error, so it is left out
+// there. The energy equation keeps the absolute pressures: the outside does work on the fluid
+// (the caller accounts it). `added` gets the acceleration added to each owned particle.
+void AddOutsidePressure(const Particles& particles, const NeighbourList& list, KernelType kernel,
+                        PairForm form, double outside_pressure, const std::vector<char>& near_open,
+                        FluidRates* rates, std::array<std::vector<double>, 3>* added);
 
 // rho_i = m_i W(0, h_i) + sum_j m_j W(r_ij, hbar_ij) (kStandard) or m_i sum_j W(r_ij, hbar_ij)
 // with the j = i term W(0, h_i) (kVolume) for the owned particles, into density (resized to

@@ -18,7 +18,6 @@ namespace {
 
 constexpr double kHuge = std::numeric_limits<double>::infinity();
 
-const char* const kInterfaceNames[] = {"none", "riemann"};
 const char* const kHModeNames[] = {"fixed", "density"};
 const char* const kIntegratorNames[] = {"kdk", "pc"};
 
@@ -66,10 +65,11 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
                               nullptr, kDensityOptionNames, 3, kDensityOptionNames[density],
                               &density, nullptr));
   PetscCall(PetscOptionsEList("-interface",
-                              "Pairs of two materials: the standard pair terms (none), or the "
-                              "pressure and contact velocity of their acoustic Riemann problem",
-                              nullptr, kInterfaceNames, 2, kInterfaceNames[interface], &interface,
-                              nullptr));
+                              "Pairs of two materials: the standard pair terms (none), the "
+                              "pressure and contact velocity of their acoustic Riemann problem, "
+                              "or the volume-weighted pressure term (p_i + p_j)/(rho_i rho_j)",
+                              nullptr, kInterfaceOptionNames, 3, kInterfaceOptionNames[interface],
+                              &interface, nullptr));
   PetscCall(PetscOptionsEList("-h_mode",
                               "Smoothing length: fixed in time, or h = eta (m/rho)^(1/d) each step",
                               nullptr, kHModeNames, 2, kHModeNames[h_mode], &h_mode, nullptr));
@@ -116,6 +116,10 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
                              "Absorbing layer: damping rate S c / width at the open side, falling "
                              "quadratically to 0 at the layer's inner edge",
                              nullptr, o.sponge_strength, &o.sponge_strength, nullptr));
+  PetscCall(PetscOptionsReal("-open_pressure",
+                             "Pressure outside the open sides [Pa] (0 = vacuum): e.g. the ambient "
+                             "pressure, so that air at an open side does not expand into vacuum",
+                             nullptr, o.open_pressure, &o.open_pressure, nullptr));
   PetscCall(PetscOptionsReal("-neighbour_skin",
                              "Verlet skin of the neighbour list, as a fraction of h (0 = rebuild "
                              "every evaluation)",
@@ -138,14 +142,17 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
              o.burn_ramp_lengths);
   o.kernel = static_cast<KernelType>(kernel);
   o.density = static_cast<DensityMode>(density);
-  o.riemann_interface = interface == 1;
-  PetscCheck(!o.riemann_interface || o.density != DensityMode::kNumber, comm, PETSC_ERR_USER_INPUT,
-             "-sph_interface riemann is not allowed with -sph_density number (use continuity or "
-             "summation)");
-  PetscCheck(!o.riemann_interface || o.viscosity.heat == 0.0, comm, PETSC_ERR_USER_INPUT,
-             "-sph_interface riemann is not allowed with -sph_av_heat = %g: no artificial heat "
+  o.interface = static_cast<InterfaceMode>(interface);
+  PetscCheck(o.interface == InterfaceMode::kNone || o.density != DensityMode::kNumber, comm,
+             PETSC_ERR_USER_INPUT,
+             "-sph_interface %s is not allowed with -sph_density number (use continuity or "
+             "summation)",
+             kInterfaceOptionNames[interface]);
+  PetscCheck(o.interface == InterfaceMode::kNone || o.viscosity.heat == 0.0, comm,
+             PETSC_ERR_USER_INPUT,
+             "-sph_interface %s is not allowed with -sph_av_heat = %g: no artificial heat "
              "with it",
-             o.viscosity.heat);
+             kInterfaceOptionNames[interface], o.viscosity.heat);
   o.h_mode = static_cast<SmoothingLengthMode>(h_mode);
   o.integrator = static_cast<Integrator>(integrator);
   if (gravity_set) {
@@ -181,6 +188,8 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
              "-sph_dt = %g is not allowed: must be > 0 (or 0 for an adaptive step)", o.fixed_dt);
   PetscCheck(o.fixed_dt == 0.0 || o.fixed_dt >= o.dt_min, comm, PETSC_ERR_USER_INPUT,
              "-sph_dt = %g is not allowed: below -sph_dt_min = %g", o.fixed_dt, o.dt_min);
+  PetscCheck(std::isfinite(o.open_pressure) && o.open_pressure >= 0.0, comm, PETSC_ERR_USER_INPUT,
+             "-sph_open_pressure = %g is not allowed: must be >= 0 (Pa)", o.open_pressure);
   PetscCheck(o.sponge_width >= 0.0, comm, PETSC_ERR_USER_INPUT,
              "-sph_sponge_width = %g is not allowed: must be >= 0 (m)", o.sponge_width);
   PetscCheck(o.sponge_strength > 0.0, comm, PETSC_ERR_USER_INPUT,
@@ -535,6 +544,7 @@ PetscErrorCode FluidSolver::EvaluateRates(Rates* rates) {
     PetscCall(StageEnd(Stage::kHaloExchange));
   }
   ComputeForces(rates);
+  if (options_.open_pressure > 0.0) AddOpenPressure(rates);
   if (options_.sponge_width > 0.0) AddSpongeDamping(rates);
   PetscCall(StageEnd(Stage::kForces));
   PetscFunctionReturn(0);
@@ -724,6 +734,7 @@ PetscErrorCode FluidSolver::Step(double max_dt) {
   in_step_ = false;
   if (options_.viscosity.use_switch) UpdateViscositySwitch(dt);
   if (options_.sponge_width > 0.0) PetscCall(AccountSponge(dt));
+  if (options_.open_pressure > 0.0) PetscCall(AccountOpenPressure(dt));
   time_ += dt;
   ++step_count_;
   last_dt_ = dt;
@@ -787,6 +798,50 @@ PetscErrorCode FluidSolver::AccountSponge(double dt) {
   for (int k = 0; k < 3; ++k) lost_.momentum[k] += global[k];
   lost_.kinetic_energy += global[3];
   lost_.internal_energy += global[4];
+  PetscFunctionReturn(0);
+}
+
+void FluidSolver::AddOpenPressure(Rates* rates) const {
+  // The owned particles within twice the support of an open side (beyond it the sum is the
+  // interior's discretisation error; the axis or centre of a ring or shell form is never open).
+  const DomainSpec& spec = domain_.spec();
+  const Particles& p = particles_;
+  const double* coordinates[3] = {p.x.data(), p.y.data(), p.z.data()};
+  std::vector<char> near_open(p.n_owned, 0);
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const double band = 2.0 * kKernelSupport * p.smoothing_length[i];
+    for (int axis = 0; axis < spec.dim; ++axis) {
+      if (spec.boundary[axis][0] == BoundaryKind::kOpen &&
+          coordinates[axis][i] - spec.lower[axis] < band) {
+        near_open[i] = 1;
+      }
+      if (spec.boundary[axis][1] == BoundaryKind::kOpen &&
+          spec.upper[axis] - coordinates[axis][i] < band) {
+        near_open[i] = 1;
+      }
+    }
+  }
+  AddOutsidePressure(p, active_list_, options_.kernel, PairFormOf(), options_.open_pressure,
+                     near_open, rates, &open_pressure_acceleration_);
+}
+
+PetscErrorCode FluidSolver::AccountOpenPressure(double dt) {
+  // What the outside pressure gave over the step (first order in dt, like the layer's): booked
+  // as a negative loss of momentum and kinetic energy.
+  const Particles& p = particles_;
+  const auto& a = open_pressure_acceleration_;
+  double local[4] = {0, 0, 0, 0}, global[4] = {0, 0, 0, 0};
+  PetscFunctionBeginUser;
+  const std::size_t n = std::min(p.n_owned, a[0].size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double impulse[3] = {p.mass[i] * a[0][i] * dt, p.mass[i] * a[1][i] * dt,
+                               p.mass[i] * a[2][i] * dt};
+    for (int k = 0; k < 3; ++k) local[k] += impulse[k];
+    local[3] += impulse[0] * p.vx[i] + impulse[1] * p.vy[i] + impulse[2] * p.vz[i];
+  }
+  PetscCallMPI(MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, comm_));
+  for (int k = 0; k < 3; ++k) lost_.momentum[k] -= global[k];
+  lost_.kinetic_energy -= global[3];
   PetscFunctionReturn(0);
 }
 

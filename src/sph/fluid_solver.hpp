@@ -27,14 +27,18 @@ enum class SmoothingLengthMode : int { kFixed = 0, kDensity = 1 };
 // read by scenes whose lattice masses depend on them).
 inline constexpr const char* kKernelOptionNames[] = {"cubic", "wendland"};
 inline constexpr const char* kDensityOptionNames[] = {"continuity", "summation", "number"};
+// How a pair of two materials is treated (-sph_interface): as any pair, by the acoustic Riemann
+// problem between them, or with the volume-weighted pressure term (fluid_rates.hpp, PairForm).
+enum class InterfaceMode : int { kNone = 0, kRiemann = 1, kVolume = 2 };
+inline constexpr const char* kInterfaceOptionNames[] = {"none", "riemann", "volume"};
 enum class Integrator : int { kKickDriftKick = 0, kPredictorCorrector = 1 };
 
 struct FluidOptions {
   KernelType kernel = KernelType::kCubicSpline;
   DensityMode density = DensityMode::kSummation;
-  // Pairs of two materials take the acoustic Riemann pressure and contact velocity
-  // (-sph_interface riemann; fluid_rates.hpp, PairForm::kInterfaceRiemann).
-  bool riemann_interface = false;
+  // Pairs of two materials: the standard terms, the acoustic Riemann pressure and contact
+  // velocity, or the volume-weighted pressure term (-sph_interface; fluid_rates.hpp, PairForm).
+  InterfaceMode interface = InterfaceMode::kNone;
   SmoothingLengthMode h_mode = SmoothingLengthMode::kDensity;
   Integrator integrator = Integrator::kKickDriftKick;
   double h_factor = 1.3;  // eta in h = eta (m / rho)^(1/d)
@@ -50,6 +54,9 @@ struct FluidOptions {
   double sponge_width = 0.0;
   double sponge_strength =
       2.0;  // measured best with a 6 r0 layer (docs/verification/free_field.md)
+  // The pressure outside the open sides [Pa] (0 = vacuum): the particles near an open side feel
+  // it through the gauge form of their pressure terms (fluid_rates.hpp, AddOutsidePressure).
+  double open_pressure = 0.0;
   // Programmed burn: the burn fraction ramps over this many smoothing lengths of front travel
   // (-charge_burn_ramp; docs/theory/detonation.md).
   double burn_ramp_lengths = 1.5;
@@ -136,7 +143,9 @@ class FluidSolver {
   PetscErrorCode CheckFormAndGeometry(Geometry geometry) const;
   PairForm PairFormOf() const {
     if (options_.density == DensityMode::kNumber) return PairForm::kVolume;
-    return options_.riemann_interface ? PairForm::kInterfaceRiemann : PairForm::kStandard;
+    if (options_.interface == InterfaceMode::kRiemann) return PairForm::kInterfaceRiemann;
+    if (options_.interface == InterfaceMode::kVolume) return PairForm::kInterfaceVolume;
+    return PairForm::kStandard;
   }
   void ComputeForces(Rates* rates) const;
   // Advances each particle's viscosity alpha over dt (-sph_av_switch).
@@ -148,6 +157,10 @@ class FluidSolver {
   void AddSpongeDamping(Rates* rates) const;
   // Books what the layer took over a step of dt (rates at the end of the step) in lost_.
   PetscErrorCode AccountSponge(double dt);
+  // The outside pressure (-sph_open_pressure) on the owned particles near an open side; books
+  // its momentum and work over a step of dt (the last evaluation's forces) in lost_.
+  void AddOpenPressure(Rates* rates) const;
+  PetscErrorCode AccountOpenPressure(double dt);
   void StoreRates(const Rates& rates);
   // Collective: stops with the lowest-id unstable particle, reported at `step`.
   PetscErrorCode CheckStability(long step) const;
@@ -180,6 +193,8 @@ class FluidSolver {
   long n_rebuilds_ = 0;
   long n_compactions_ = 0;
   Budget lost_;
+  // The acceleration the outside pressure added to each owned particle at the last evaluation.
+  mutable std::array<std::vector<double>, 3> open_pressure_acceleration_;
   long n_global_ = 0;
 };
 

@@ -1,20 +1,23 @@
 #!/usr/bin/env python3
-"""The acoustic Riemann interface between materials (-sph_interface riemann, issue 3 item 3).
+"""The acoustic Riemann interface between materials (-sph_interface riemann, and volume: the same
+with the volume-weighted pressure term; issue 3 item 3).
 
 1. The bubble wall, 0.5 kg TNT, spherical form, 10 particles per r0, UNDEX settings, at 0.25 and
    0.5 ms: with the standard pair terms the outermost products shell holds 5.3-5.6 times the
    pressure inside the bubble and the first two water shells are stretched to 150-320 kg/m^3
    (cavitated); with the Riemann interface the edge is within a factor 1.5 of the inside (1.38,
    0.71 measured) and those water shells stay above 700 kg/m^3 (798-971). Both are asserted, so
-   the test also shows what the option changes.
+   the test also shows what the option changes. The volume interface: edge within a factor 2.5
+   (1.87, 1.26 measured), water shells above 700 kg/m^3 (906-964).
 2. The axis of the ring form, 1 kg TNT, axisymmetric, r0/6, gauges at 2, 3, 4, 6 r0 on the axis
    and on the equator (the exact solution is spherical, so they must agree): the rms difference
    after the peak, in units of the peak, averaged over the four, falls from 0.025 to 0.014
-   (asserted: below 0.75 of the standard form's, and the 2 r0 one below 0.015).
+   (asserted: below 0.75 of the standard form's, and the 2 r0 one below 0.015); the volume
+   interface 0.013 (asserted: below 0.75 of the standard form's).
 3. The TNT-water contact in 1D (the 0.1 m slab detonated at a wall, dx = 0.5 mm, sampled every
    2.5 us from 17.5 to 45 us): the last products particle and the first water particle differ
-   in pressure by a factor up to 3.85 with the standard terms and 1.005 with the interface
-   (asserted: above 3, below 1.05).
+   in pressure by a factor up to 3.85 with the standard terms, 1.005 and 1.006 with the two
+   interfaces (asserted: above 3, below 1.05).
 4. 1 vs 2 ranks with the interface (the spherical run of 1): every particle's state at 0.5 ms
    agrees to 1e-11 of each field's largest value (3.2e-13 measured, the pressure)."""
 import os
@@ -42,7 +45,7 @@ def run(name, options, n_ranks=1):
 r0 = charge_radius(0.5)
 spherical = ["-scene_symmetry", "spherical", "-charge_mass", "0.5", "-sph_dx", f"{r0 / 10:.9g}",
              "-water_box", f"0,{20 * r0:.9g}", "-end_time", "5e-4", "-output_interval", "2.5e-4"]
-for interface in ("none", "riemann"):
+for interface in ("none", "riemann", "volume"):
     directory = run(f"interface_{interface}", spherical + ["-sph_interface", interface])
     with h5py.File(os.path.join(directory, "fields.h5"), "r") as fields:
         for frame in sorted(fields["particles"].keys())[1:]:
@@ -58,6 +61,8 @@ for interface in ("none", "riemann"):
                   f"{water[0]:.0f}, {water[1]:.0f} kg/m^3")
             if interface == "riemann":
                 ok &= 1 / 1.5 < ratio < 1.5 and water.min() > 700.0
+            elif interface == "volume":
+                ok &= 1 / 2.5 < ratio < 2.5 and water.min() > 700.0
             else:
                 ok &= ratio > 3.0 and water.max() < 400.0
 
@@ -71,7 +76,7 @@ box = 14 * r0
 rings = ["-scene_symmetry", "axisymmetric", "-charge_mass", "1", "-sph_dx", f"{r0 / 6:.9g}",
          "-water_box", f"0,{box:.9g},{-box:.9g},{box:.9g}", "-end_time", "5e-4"] + gauges
 mean_rms = {}
-for interface in ("none", "riemann"):
+for interface in ("none", "riemann", "volume"):
     directory = run(f"interface_axis_{interface}", rings + ["-sph_interface", interface])
     data = np.genfromtxt(os.path.join(directory, "probes.csv"), delimiter=",", names=True)
     rms = []
@@ -85,13 +90,14 @@ for interface in ("none", "riemann"):
     if interface == "riemann":
         ok &= rms[0] < 0.015
 ok &= mean_rms["riemann"] < 0.75 * mean_rms["none"]
+ok &= mean_rms["volume"] < 0.75 * mean_rms["none"]
 
 # 3. The TNT-water contact in 1D.
 slab = ["-materials", "tnt,water", "-scene_dim", "1", "-charge_shape", "slab", "-charge_radius",
         "0.05", "-charge_center", "0.05,0,0", "-charge_detonation", "plane",
         "-charge_detonation_point", "0,0,0", "-water_box", "0,0.25", "-water_boundary",
         "wall,open", "-sph_dx", "5e-4", "-end_time", "4.5e-5", "-output_interval", "2.5e-6"]
-for interface in ("none", "riemann"):
+for interface in ("none", "riemann", "volume"):
     directory = run(f"interface_slab_{interface}", slab + ["-sph_interface", interface])
     worst = 1.0
     with h5py.File(os.path.join(directory, "fields.h5"), "r") as fields:
@@ -103,7 +109,7 @@ for interface in ("none", "riemann"):
             pair = sorted([pressure[last], pressure[last + 1]])
             worst = max(worst, pair[1] / pair[0])
     print(f"{interface}: contact pressures differ by a factor up to {worst:.3f}")
-    ok &= worst < 1.05 if interface == "riemann" else worst > 3.0
+    ok &= worst < 1.05 if interface != "none" else worst > 3.0
 
 # 4. 1 vs 2 ranks.
 reference, _, _ = read_particles("interface_riemann")

@@ -107,46 +107,49 @@ TEST(MultiphaseForm, RingsAndShellsConserveEnergy) {
   }
 }
 
-// The acoustic Riemann interface (PairForm::kInterfaceRiemann) on a random gas of two materials:
-// momentum (planar) and total energy (planar, rings, shells) are conserved by the pair exchange.
-TEST(InterfaceRiemann, TwoMaterialsConserveMomentumAndEnergy) {
-  for (const Geometry geometry :
-       {Geometry::kPlanar, Geometry::kAxisymmetric, Geometry::kSpherical}) {
-    for (const int dim : {1, 2, 3}) {
-      if (geometry == Geometry::kAxisymmetric && dim != 2) continue;
-      if (geometry == Geometry::kSpherical && dim != 1) continue;
-      Particles p = test_support::RandomGas(dim, 300, 300, 41 + dim,
-                                            [](double u) { return std::pow(10.0, 2.0 * u - 1.0); });
-      p.geometry = geometry;
-      std::size_t n_cross_candidates = 0;
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        p.x[i] = 0.05 + 0.95 * p.x[i];  // r > 0 for rings and shells
-        p.material[i] = p.x[i] < 0.5 ? 0 : 1;
-        n_cross_candidates += p.material[i];
-      }
-      ASSERT_GT(n_cross_candidates, 0u);
-      const ViscosityParameters viscosity{1.0, 2.0, 0.01, 0.0};
-      NeighbourList list;
-      BuildNeighbourList(p, 2.2, true, &list);
-      FluidRates rates, standard;
-      ComputeFluidRates(p, list, KernelType::kCubicSpline, viscosity, &rates,
-                        PairForm::kInterfaceRiemann);
-      ComputeFluidRates(p, list, KernelType::kCubicSpline, viscosity, &standard);
-      double momentum = 0.0, momentum_scale = 0.0, power = 0.0, power_scale = 0.0, change = 0.0;
-      for (std::size_t i = 0; i < p.n_owned; ++i) {
-        const double work =
-            p.mass[i] * (p.vx[i] * rates.ax[i] + p.vy[i] * rates.ay[i] + p.vz[i] * rates.az[i]);
-        power += work + p.mass[i] * rates.energy_rate[i];
-        power_scale = std::max(power_scale, std::fabs(work));
-        momentum += p.mass[i] * rates.ax[i];
-        momentum_scale = std::max(momentum_scale, std::fabs(p.mass[i] * rates.ax[i]));
-        change = std::max(change, std::fabs(rates.ax[i] - standard.ax[i]));
-      }
-      ASSERT_GT(power_scale, 0.0);
-      EXPECT_GT(change, 1e-6 * LargestOf(standard.ax));  // the interface pairs did change
-      EXPECT_NEAR(power, 0.0, 1e-12 * power_scale) << "geometry " << static_cast<int>(geometry);
-      if (geometry == Geometry::kPlanar) {
-        EXPECT_NEAR(momentum, 0.0, 1e-12 * momentum_scale);
+// The interface treatments (PairForm::kInterfaceRiemann, kInterfaceVolume) on a random gas of
+// two materials: momentum (planar) and total energy (planar, rings, shells) are conserved by the
+// pair exchange.
+TEST(Interface, TwoMaterialsConserveMomentumAndEnergy) {
+  for (const PairForm form : {PairForm::kInterfaceRiemann, PairForm::kInterfaceVolume}) {
+    SCOPED_TRACE(form == PairForm::kInterfaceRiemann ? "riemann" : "volume");
+    for (const Geometry geometry :
+         {Geometry::kPlanar, Geometry::kAxisymmetric, Geometry::kSpherical}) {
+      for (const int dim : {1, 2, 3}) {
+        if (geometry == Geometry::kAxisymmetric && dim != 2) continue;
+        if (geometry == Geometry::kSpherical && dim != 1) continue;
+        Particles p = test_support::RandomGas(
+            dim, 300, 300, 41 + dim, [](double u) { return std::pow(10.0, 2.0 * u - 1.0); });
+        p.geometry = geometry;
+        std::size_t n_cross_candidates = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          p.x[i] = 0.05 + 0.95 * p.x[i];  // r > 0 for rings and shells
+          p.material[i] = p.x[i] < 0.5 ? 0 : 1;
+          n_cross_candidates += p.material[i];
+        }
+        ASSERT_GT(n_cross_candidates, 0u);
+        const ViscosityParameters viscosity{1.0, 2.0, 0.01, 0.0};
+        NeighbourList list;
+        BuildNeighbourList(p, 2.2, true, &list);
+        FluidRates rates, standard;
+        ComputeFluidRates(p, list, KernelType::kCubicSpline, viscosity, &rates, form);
+        ComputeFluidRates(p, list, KernelType::kCubicSpline, viscosity, &standard);
+        double momentum = 0.0, momentum_scale = 0.0, power = 0.0, power_scale = 0.0, change = 0.0;
+        for (std::size_t i = 0; i < p.n_owned; ++i) {
+          const double work =
+              p.mass[i] * (p.vx[i] * rates.ax[i] + p.vy[i] * rates.ay[i] + p.vz[i] * rates.az[i]);
+          power += work + p.mass[i] * rates.energy_rate[i];
+          power_scale = std::max(power_scale, std::fabs(work));
+          momentum += p.mass[i] * rates.ax[i];
+          momentum_scale = std::max(momentum_scale, std::fabs(p.mass[i] * rates.ax[i]));
+          change = std::max(change, std::fabs(rates.ax[i] - standard.ax[i]));
+        }
+        ASSERT_GT(power_scale, 0.0);
+        EXPECT_GT(change, 1e-6 * LargestOf(standard.ax));  // the interface pairs did change
+        EXPECT_NEAR(power, 0.0, 1e-12 * power_scale) << "geometry " << static_cast<int>(geometry);
+        if (geometry == Geometry::kPlanar) {
+          EXPECT_NEAR(momentum, 0.0, 1e-12 * momentum_scale);
+        }
       }
     }
   }
@@ -215,6 +218,44 @@ TEST(MultiphaseForm, DensityJumpUnderUniformPressureIsInEquilibrium) {
   // terms do not balance across the jump.
   EXPECT_GT(standard_air, 100.0);
   EXPECT_GT(standard_force, 0.1);
+}
+
+// The same air on water with continuity density (each particle's density is its material's, as a
+// scene starts it), planar and in rings (area masses rho dx^2, the lattice from the axis): under
+// the volume interface the interior is in equilibrium; under the standard terms it is not.
+double WorstContinuityForce(Geometry geometry, PairForm form) {
+  AirOnWater air_on_water;
+  Particles& p = air_on_water.p;
+  p.geometry = geometry;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool water = p.y[i] < 0.5 * AirOnWater::kCells * AirOnWater::kSpacing;
+    p.density[i] = water ? 1000.0 : 1.2;
+    p.material[i] = water ? 0 : 1;
+    p.mass[i] = p.density[i] * AirOnWater::kSpacing * AirOnWater::kSpacing /
+                GeometryWeight(geometry, p.x[i], p.smoothing_length[i]);
+  }
+  FluidRates rates;
+  ComputeFluidRates(p, air_on_water.list, KernelType::kCubicSpline, ViscosityParameters{}, &rates,
+                    form);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (!air_on_water.Interior(i)) continue;
+    const double a = std::hypot(rates.ax[i], rates.ay[i]);
+    worst = std::max(worst, a * p.density[i] * AirOnWater::kSpacing / AirOnWater::kPressure);
+  }
+  return worst;
+}
+
+TEST(InterfaceVolume, DensityJumpUnderUniformPressureIsInEquilibrium) {
+  for (const Geometry geometry : {Geometry::kPlanar, Geometry::kAxisymmetric}) {
+    const double volume = WorstContinuityForce(geometry, PairForm::kInterfaceVolume);
+    const double standard = WorstContinuityForce(geometry, PairForm::kStandard);
+    std::printf(
+        "VERIFY interface_volume air_on_water %s: |a| rho dx / p %.3g (standard terms %.3g)\n",
+        geometry == Geometry::kPlanar ? "planar" : "rings", volume, standard);
+    EXPECT_LT(volume, 1e-12);
+    EXPECT_GT(standard, 0.1);
+  }
 }
 
 }  // namespace

@@ -484,9 +484,10 @@ PetscErrorCode CreateFreeField(MPI_Comm comm, const materials::MaterialLibrary& 
   // the masses are scaled so that the summation density of the lattice is each material's
   // density, i.e. the water starts at the ambient pressure. Continuity density needs no factor.
   double mass_factor = 1.0;
-  bool number_density = false;
+  bool number_density = false, volume_interface = false, continuity = false;
   {
     PetscInt kernel_index = 0, density_index = static_cast<PetscInt>(sph::DensityMode::kSummation);
+    PetscInt interface_index = static_cast<PetscInt>(sph::InterfaceMode::kNone);
     PetscReal eta = 1.3;
     PetscBool found = PETSC_FALSE;
     PetscCall(PetscOptionsGetEList(nullptr, "sph_", "-kernel", sph::kKernelOptionNames, 2,
@@ -495,6 +496,11 @@ PetscErrorCode CreateFreeField(MPI_Comm comm, const materials::MaterialLibrary& 
                                    &density_index, &found));
     const auto density_mode = static_cast<sph::DensityMode>(density_index);
     number_density = density_mode == sph::DensityMode::kNumber;
+    continuity = density_mode == sph::DensityMode::kContinuity;
+    PetscCall(PetscOptionsGetEList(nullptr, "sph_", "-interface", sph::kInterfaceOptionNames, 3,
+                                   &interface_index, &found));
+    volume_interface =
+        static_cast<sph::InterfaceMode>(interface_index) == sph::InterfaceMode::kVolume;
     PetscCall(PetscOptionsGetReal(nullptr, "sph_", "-h_factor", &eta, &found));
     if (density_mode != sph::DensityMode::kContinuity && eta > 0.0) {
       sph::Kernel kernel;
@@ -507,13 +513,13 @@ PetscErrorCode CreateFreeField(MPI_Comm comm, const materials::MaterialLibrary& 
   double air_energy = 0.0;
   const materials::EquationOfState* air_eos = nullptr;
   if (n_air_up > 0) {
-    PetscCheck(!curvilinear, comm, PETSC_ERR_USER_INPUT,
-               "-air_layer is not allowed with -scene_symmetry %s: the air needs the planar "
-               "multiphase form (-scene_symmetry none)",
-               kSymmetryNames[symmetry]);
-    PetscCheck(number_density, comm, PETSC_ERR_USER_INPUT,
-               "-air_layer needs -sph_density number: the other density forms do not balance the "
-               "1:%g density jump at the free surface",
+    PetscCheck(geometry != sph::Geometry::kSpherical, comm, PETSC_ERR_USER_INPUT,
+               "-air_layer is not allowed with -scene_symmetry spherical: the air lies above the "
+               "water (use none or axisymmetric)");
+    PetscCheck(number_density || (volume_interface && continuity), comm, PETSC_ERR_USER_INPUT,
+               "-air_layer needs -sph_interface volume with -sph_density continuity (or, planar, "
+               "-sph_density number): the standard pair terms do not balance the 1:%g density "
+               "jump at the free surface",
                water_rho0 / (air_density > 0.0 ? air_density : 1.0));
     PetscCheck(air_density > 0.0, comm, PETSC_ERR_USER_INPUT,
                "-air_density = %g is not allowed: must be > 0", air_density);
@@ -526,6 +532,18 @@ PetscErrorCode CreateFreeField(MPI_Comm comm, const materials::MaterialLibrary& 
                "top)",
                "xyz"[up]);
     air_energy = air_eos->SpecificEnergy(air_density, ambient);
+    // An open side faces vacuum unless the solver is told the pressure outside.
+    bool any_open = false;
+    for (int side = 0; side < 2 * dim; ++side) {
+      any_open = any_open || sides[side] == sph::BoundaryKind::kOpen;
+    }
+    PetscReal open_pressure = 0.0;
+    PetscBool found = PETSC_FALSE;
+    PetscCall(PetscOptionsGetReal(nullptr, "sph_", "-open_pressure", &open_pressure, &found));
+    PetscCheck(!any_open || open_pressure > 0.0, comm, PETSC_ERR_USER_INPUT,
+               "-air_layer with an open side needs -sph_open_pressure (e.g. %g, the ambient "
+               "pressure): the air would expand into vacuum there",
+               ambient);
   }
   // The air's pressure, hydrostatic like the water's when asked (its weight across the layer is
   // rho_air |g| H, a few Pa for a metre).
