@@ -37,7 +37,12 @@ internal energy e_i, pressure p_i. Uniform initial radial spacing in each materi
 dx = r0/N for N cells per r0; water dx_w = f dx, f = --water-dx-factor, default 1). Node mass
 = half of each neighbouring cell. Artificial viscosity (von Neumann-Richtmyer quadratic plus
 Landshoff linear term), in cells that compress (u_{i+1} < u_i and dV_i/dt < 0):
-    q_i = rho_i (C_q (du)^2 + C_l c_i |du|),   du = u_{i+1} - u_i,   defaults C_q = 2, C_l = 0.1.
+    q_i = rho_i (C_q (du)^2 + C_l c_i |du|),   du = u_{i+1} - u_i,   defaults C_q = 2, C_l = 0.3.
+Why C_l = 0.3: the far-field water shocks are weak (du/c ~ 0.01-0.05), where the quadratic term
+is negligible; with C_l = 0.1 a planar piston shock rings behind the front (+4% of the jump at
+30 m/s, +10% at 100 m/s: the gauge "peak" would be that overshoot); C_l = 0.3 gives a monotone
+front (overshoot < 0.05% up to 300 m/s) about 13 cells wide at 30 m/s, 30 at 10 m/s (--checks).
+The cost is a smeared front, so P_m converges from below (about first order in dx).
 Time integration: second-order predictor-corrector (midpoint) in the compatible
 (energy-conserving) form: the nodal forces F_j = A_j (P_{j-1} - P_j), P = p + q, evaluated at
 the predicted half step, advance u; the cell energy takes exactly the work of the same forces
@@ -45,7 +50,13 @@ with the time-centred velocity (u^n + u^{n+1})/2, so that kinetic + internal ene
 work of the outer pressure is conserved to round-off (printed: |dE| / (W e0)). Time step
 dt = CFL min dx_i / (c_i + 2 (C_l c_i + C_q |du_i|)), CFL = 0.5, growth <= 5% per step.
 Only the disturbed region (plus a margin of 12 cells) is computed: ahead of the shock the water
-is exactly at rest and in equilibrium.
+is exactly at rest and in equilibrium. Zone consolidation: as the bubble grows, the water shell
+next to it is stretched tangentially and its cells get radially thin (x (r0/R_bubble)^2, a factor
+30 by 1.1 ms), which would set the time step; a water cell inside 8 r0, not in a shock (q = 0) and
+thinner than 0.5 of the initial water spacing is merged with its outer neighbour (mass and total
+energy conserved exactly; the removed node's kinetic energy goes into the merged cell's internal
+energy). This changes the gauge figures by < 0.03% (50 cells per r0, --merge-threshold 0 for
+the pure Lagrangian run) and makes the run 7x faster.
 
 Gauges: Eulerian points at fixed R; each step the pressure is interpolated linearly between the
 two cell centres around R (thermodynamic p, not p + q). Figures exactly as
@@ -58,11 +69,15 @@ the exact Rankine-Hugoniot state; (2) a small-amplitude spherical acoustic pulse
 Gaussian pressure at rest at the centre) against the exact linear solution
 r p'(r, t) = [(r - ct) g(r - ct) + (r + ct) g(r + ct)] / 2.
 
-Reproduce (python3 with numpy only; one core):
-    python3 bench/verification/lagrange_sphere.py                       # resolution study 50..400
-    python3 bench/verification/lagrange_sphere.py --cells-per-r0 50 100 200 400 800
-    python3 bench/verification/lagrange_sphere.py --checks              # scheme checks only
-    python3 bench/verification/lagrange_sphere.py --sensitivity         # viscosity/burn/EOS
+Reproduce (/usr/bin/python3, numpy only; one core; wall times on the 2-core development
+machine):
+    python3 bench/verification/lagrange_sphere.py                       # 50..400: ~3 min
+    python3 bench/verification/lagrange_sphere.py --cells-per-r0 50 100 200 400 800   # ~11 min
+    python3 bench/verification/lagrange_sphere.py --checks              # scheme checks, ~30 s
+    python3 bench/verification/lagrange_sphere.py --sensitivity 200     # 10 runs, ~6 min
+    python3 bench/verification/lagrange_sphere.py --mass 1 --cells-per-r0 160 \
+        --gauges 1.5 2 3 4 5 6 8 10 12 --water-radius 14 --end-time 5e-4 --out w1.csv
+        # the setting of out/free_field_load/w1_spherical_r160 (undex), to compare histories
     python3 bench/verification/lagrange_sphere.py --cells-per-r0 200 --detonation instantaneous \
         --viscosity 1.0 0.05 --water tait --out /tmp/gauges.csv
 """
@@ -115,8 +130,8 @@ class WaterPolynomial:
         mu = rho / self.rho0 - 1.0
         E = self.rho0 * e
         comp = mu >= 0.0
-        p = np.where(comp, mu * (self.a1 + mu * (self.a2 + mu * self.a3)) + (self.b0 + self.b1 * mu) * E,
-                     self.a1 * mu + self.b0 * E)
+        cold = mu * (self.a1 + mu * (self.a2 + mu * self.a3))
+        p = np.where(comp, cold + (self.b0 + self.b1 * mu) * E, self.a1 * mu + self.b0 * E)
         dp_dmu = np.where(comp, self.a1 + mu * (2.0 * self.a2 + 3.0 * mu * self.a3) + self.b1 * E,
                           self.a1)
         dp_de = np.where(comp, (self.b0 + self.b1 * mu) * self.rho0, self.b0 * self.rho0)
@@ -388,7 +403,8 @@ class Lagrange1D:
             return 0
         i = nc + int(np.argmax(ok))  # merge cells i and i+1: remove node i+1
         m, u, mn = self.m, self.u, self.mn
-        ke_before = 0.5 * (mn[i] * u[i] ** 2 + mn[i + 1] * u[i + 1] ** 2 + mn[i + 2] * u[i + 2] ** 2)
+        ke_before = 0.5 * (mn[i] * u[i] ** 2 + mn[i + 1] * u[i + 1] ** 2
+                           + mn[i + 2] * u[i + 2] ** 2)
         mn_i = mn[i] + 0.5 * m[i + 1]
         mn_i2 = mn[i + 2] + 0.5 * m[i]
         ke_after = 0.5 * (mn_i * u[i] ** 2 + mn_i2 * u[i + 2] ** 2)
@@ -739,6 +755,8 @@ def run_sensitivity(cells, end_time):
         ("Tait water (B=3.31e8, gamma=7)", dict(water="tait", tait_gamma=7.0)),
     ]
     rows = []
+    print("| case | 10 r0 P_m | 15 r0 P_m | 20 r0 P_m | 25 r0 P_m | exponent 10–25 | wall |")
+    print("|---|---|---|---|---|---|---|")
     for name, kw in cases:
         res = run_free_field(cells_per_r0=cells, end_time=end_time, verbose=False, **kw)
         rows.append((name, res))
@@ -791,7 +809,8 @@ def main():
         results.append(run_free_field(
             cells_per_r0=n, mass=a.mass, detonation=a.detonation, end_time=a.end_time,
             viscosity=tuple(a.viscosity), water=a.water, tait_gamma=a.tait_gamma,
-            gauges_r0=tuple(a.gauges), water_radius=a.water_radius, water_dx_factor=a.water_dx_factor, cfl=a.cfl,
+            gauges_r0=tuple(a.gauges), water_radius=a.water_radius,
+            water_dx_factor=a.water_dx_factor, cfl=a.cfl,
             burn_ramp_cells=a.burn_ramp, compression_burn=not a.no_compression_burn,
             merge_threshold=a.merge_threshold, merge_limit=a.merge_limit,
             out=a.out if n == a.cells_per_r0[-1] else None))
