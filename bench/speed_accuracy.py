@@ -37,7 +37,7 @@ DEFAULT_SPONGE_RADII = 4.0
 # Long enough for the 15 r0 gauge to decay past (P_m - p0)/e (arrival about 0.31 ms).
 END_TIME = 0.45e-3
 # The free-field verification's UNDEX settings (docs/verification/free_field.md).
-UNDEX_SETTINGS = ["-sph_density", "continuity", "-sph_av_switch", "-sph_av_alpha_min", "0.4"]
+UNDEX_SETTINGS = ["-sph_density", "continuity"]
 KERNELS = ("cubic", "wendland")
 INTEGRATORS = ("kdk", "pc")
 

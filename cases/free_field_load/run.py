@@ -41,7 +41,7 @@ SPHERICAL_LEVELS = [8, 12, 16, 24, 40, 80, 160]
 REFLECTION_SPEED = 2100.0  # m/s, see reflection_time
 NEAR = (1.5, 6.0)  # fit ranges in R / r0, both ends included
 FAR = (6.0, 12.0)
-UNDEX_SETTINGS = ["-sph_density", "continuity", "-sph_av_switch", "-sph_av_alpha_min", "0.4"]
+UNDEX_SETTINGS = ["-sph_density", "continuity"]
 EXTRA_SETTINGS = []  # --interface riemann adds -sph_interface riemann
 P_COLE, ALPHA_COLE, THETA_COLE, BETA_COLE = 52.4, 1.13, 0.084, -0.23  # MPa, -, ms, -
 

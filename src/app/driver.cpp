@@ -30,8 +30,6 @@ constexpr const char* kDefaultSceneOptions[][2] = {{"-scene", "free_field"},
                                                    {"-sph_sponge_width", "0.21"},
                                                    {"-sph_probe", "0.527,0,0"},
                                                    {"-sph_density", "continuity"},
-                                                   {"-sph_av_switch", "true"},
-                                                   {"-sph_av_alpha_min", "0.4"},
                                                    {"-end_time", "4e-4"}};
 
 PetscErrorCode InsertDefaultSceneOptions(const std::vector<std::string>& options_files) {

@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """The same free-field explosion (0.5 kg TNT, 4 particles per charge radius, a gauge at 10
-charge radii, the UNDEX settings) run in the spherical 1D, axisymmetric 2D and 3D forms (3D as
-an octant with symmetry walls through the centre) gives peak pressures within 5% of each other
-(issue item 4; docs/verification/free_field.md has the figures), and every form conserves the
-total energy to 1e-3 (time-integration error only: the ring and shell forms' energy equation is
-exactly conservative)."""
+charge radii, the switch settings: tests/scenario/_free_field.py) run in the spherical 1D,
+axisymmetric 2D and 3D forms (3D as an octant with symmetry walls through the centre) gives
+peak pressures within 5% of each other (issue item 4; docs/verification/free_field.md has the
+figures: 4.05%; with the UNDEX settings' constant alpha = 1 the coarse front is smeared by a
+quarter and the forms differ by 8.1%), and every form conserves the total energy to 1e-3
+(time-integration error only: the ring and shell forms' energy equation is exactly
+conservative)."""
 import sys
 
-from _free_field import charge_radius, gauges, run_free_field
+from _free_field import SWITCH_SETTINGS, charge_radius, gauges, run_free_field
 from _scenario_common import parse_arguments
 
 args = parse_arguments()
@@ -25,7 +27,7 @@ forms = {
 }
 peaks, failed = {}, False
 for name, options in forms.items():
-    summary = run_free_field(args, common + options, f"forms_{name}")
+    summary = run_free_field(args, common + options, f"forms_{name}", settings=SWITCH_SETTINGS)
     probe = summary["probes"][0]
     peaks[name] = probe["peak_pressure"] - probe["ambient_pressure"]
     energy = summary["budgets"]["energy_change_relative"]

@@ -2,7 +2,8 @@
 """The acoustic Riemann interface between materials (-sph_interface riemann, and volume: the same
 with the volume-weighted pressure term; issue 3 item 3).
 
-1. The bubble wall, 0.5 kg TNT, spherical form, 10 particles per r0, UNDEX settings, at 0.25 and
+1. The bubble wall, 0.5 kg TNT, spherical form, 10 particles per r0, the switch settings
+   (tests/scenario/_free_field.py, SWITCH_SETTINGS: all runs here), at 0.25 and
    0.5 ms: with the standard pair terms the outermost products shell holds 5.3-5.6 times the
    pressure inside the bubble and the first two water shells are stretched to 150-320 kg/m^3
    (cavitated); with the Riemann interface the edge is within a factor 1.5 of the inside (1.38,
@@ -27,7 +28,7 @@ import sys
 import h5py
 import numpy as np
 
-from _free_field import UNDEX_SETTINGS, charge_radius
+from _free_field import SWITCH_SETTINGS, charge_radius
 from _scenario_common import parse_arguments, read_particles, run_undex
 
 args = parse_arguments()
@@ -36,7 +37,7 @@ ok = True
 
 def run(name, options, n_ranks=1):
     shutil.rmtree(name, ignore_errors=True)
-    run_undex(args, n_ranks, ["-scene", "free_field"] + UNDEX_SETTINGS + options +
+    run_undex(args, n_ranks, ["-scene", "free_field"] + SWITCH_SETTINGS + options +
               ["-output_dir", name])
     return name
 
