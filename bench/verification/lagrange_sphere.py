@@ -575,15 +575,17 @@ def decay_exponent(res):
 def print_table(results, label=""):
     print("\n## Resolution study %s" % label)
     print("| cells/r0 | " + " | ".join("%g r0 P_m / θ" % g["R_r0"] for g in results[0]["gauges"])
-          + " | P_m exponent 10–25 | energy |dE|/(W e0) | steps | wall |")
+          + " | P_m exponent (10–25 r0, or fitted over the gauges) | energy |dE|/(W e0) | steps"
+          + " | wall |")
     print("|---|" + "---|" * (len(results[0]["gauges"]) + 4))
     for res in results:
         cells = " | ".join("%.2f MPa %+.1f%% / %.1f µs %+.1f%%" % (
             g["pm"] / 1e6, 100 * g["pm_err"], g["theta"] * 1e6, 100 * g["theta_err"])
             for g in res["gauges"])
+        exponents = decay_exponent(res)
+        exponent = exponents.get("10-25", exponents["fit"])  # the fit over all gauges otherwise
         print("| %d | %s | %.3f | %.1e | %d | %.0f s |" % (
-            res["cells_per_r0"], cells, decay_exponent(res)["10-25"], res["energy_error"],
-            res["steps"], res["wall"]))
+            res["cells_per_r0"], cells, exponent, res["energy_error"], res["steps"], res["wall"]))
     print("\nImpulse to 5θ (Pa·s):")
     print("| cells/r0 | " + " | ".join("%g r0" % g["R_r0"] for g in results[0]["gauges"]) + " |")
     print("|---|" + "---|" * len(results[0]["gauges"]))
