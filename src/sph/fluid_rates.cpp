@@ -73,45 +73,6 @@ struct FieldPointers {
         h(p.smoothing_length.data()) {}
 };
 
-// The geometric part of a pair, shared by the pair loops: x_ij = (dx, dy, dz), r, hbar, the
-// kernel's gradient factor F (grad_i W = F x_ij; 0 outside the support and for coincident
-// particles, which exert no force on each other) and 1/D of the viscosity. Everything is
-// computed for every lane and selected afterwards (no operation depends on a condition), which
-// is what lets the loops vectorise. One division: 1/(hbar r D) gives inverse = 1/(hbar r), hence
-// 1/hbar and 1/q, and 1/D (D = ViscosityDenominator > 0; r = hbar stands in for a coincident
-// pair, whose result is masked).
-struct PairGeometry {
-  double dx, dy, dz, r2, r, hbar, inverse, inverse_denominator, gradient_factor, v_dot_x;
-  bool inside;
-};
-
-template <KernelType kType, int kDim>
-inline PairGeometry PairGeometryOf(double dx, double dy, double dz, double dvx, double dvy,
-                                   double dvz, double h_i, double h_j, double density_i,
-                                   double density_j, double sigma,
-                                   const ViscosityParameters& viscosity) {
-  constexpr double support2 = kKernelSupport * kKernelSupport;
-  PairGeometry g;
-  g.dx = dx, g.dy = dy, g.dz = dz;
-  g.r2 = dx * dx + dy * dy + dz * dz;
-  g.hbar = 0.5 * (h_i + h_j);
-  g.inside = (g.r2 < support2 * g.hbar * g.hbar) & (g.r2 > 0.0);
-  g.r = std::sqrt(g.inside ? g.r2 : g.hbar * g.hbar);
-  const double rho_bar = 0.5 * (density_i + density_j);
-  const double denominator = ViscosityDenominator(g.r2, g.hbar, rho_bar, viscosity);
-  const double inverse_all = 1.0 / (g.hbar * g.r * denominator);
-  g.inverse = denominator * inverse_all;
-  g.inverse_denominator = g.hbar * g.r * inverse_all;
-  const double inverse_h = g.r * g.inverse;
-  const double q = g.r * inverse_h;
-  const double kernel_factor =
-      sigma * InversePower(inverse_h, kDim + 2) *
-      KernelShapeDerivativeOverQ<kType>(q, g.hbar * g.hbar * g.inverse, kDim);
-  g.gradient_factor = g.inside ? kernel_factor : 0.0;
-  g.v_dot_x = dvx * dx + dvy * dy + dvz * dz;
-  return g;
-}
-
 // The pair loop over the neighbour list, specialised on kernel, dimension, list kind and heat
 // term. Rates are accumulated for owned and ghost particles (ghost entries are discarded by the
 // caller). The inner loop is branch free and runs as SIMD lanes (`omp simd`): pairs outside the
@@ -134,6 +95,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
                     double* __restrict energy_rate, double* __restrict max_mu) {
   const FieldPointers p(particles);
   const double sigma = KernelNormalisation(kType, kDim);
+  const double support2 = kKernelSupport * kKernelSupport;
   const std::size_t n_owned = list.n_owned();
   const std::int64_t* __restrict offsets = list.offsets.data();
   const std::int32_t* __restrict indices = list.indices.data();
@@ -206,13 +168,30 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
                                correction_y_i) reduction(max : mu_i)
     for (std::int64_t k = row_begin; k < row_end; ++k) {
       const std::int32_t j = indices[k];
-      const PairGeometry g = PairGeometryOf<kType, kDim>(
-          xi - p.x[j], yi - p.y[j], zi - p.z[j], vxi - p.vx[j], vyi - p.vy[j], vzi - p.vz[j], hi,
-          p.h[j], particle_i.density, p.density[j], sigma, viscosity);
-      const double dx = g.dx, dy = g.dy, dz = g.dz, r2 = g.r2, r = g.r, hbar = g.hbar;
-      const double inverse = g.inverse, gradient_factor = g.gradient_factor;
-      const double inverse_denominator = g.inverse_denominator, v_dot_x = g.v_dot_x;
-      const bool inside = g.inside;
+      const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double hbar = 0.5 * (hi + p.h[j]);
+      // Coincident particles exert no force on each other (x_ij = 0).
+      // Everything is computed for every lane and selected afterwards (no operation depends on a
+      // condition), which is what lets the compiler vectorise the loop.
+      const bool inside = (r2 < support2 * hbar * hbar) & (r2 > 0.0);
+      // One division per pair: 1/(hbar r D) gives inverse = 1/(hbar r), hence 1/hbar and 1/q,
+      // and 1/D of the viscosity (D = ViscosityDenominator > 0; r = hbar stands in for a
+      // coincident pair, whose result is masked).
+      const double r = std::sqrt(inside ? r2 : hbar * hbar);
+      const double rho_bar = 0.5 * (particle_i.density + p.density[j]);
+      const double denominator = ViscosityDenominator(r2, hbar, rho_bar, viscosity);
+      const double inverse_all = 1.0 / (hbar * r * denominator);
+      const double inverse = denominator * inverse_all;
+      const double inverse_denominator = hbar * r * inverse_all;
+      const double inverse_h = r * inverse;
+      const double q = r * inverse_h;
+      const double kernel_factor =
+          sigma * InversePower(inverse_h, kDim + 2) *
+          KernelShapeDerivativeOverQ<kType>(q, hbar * hbar * inverse, kDim);
+      const double gradient_factor = inside ? kernel_factor : 0.0;
+      const double dvx = vxi - p.vx[j], dvy = vyi - p.vy[j], dvz = vzi - p.vz[j];
+      const double v_dot_x = dvx * dx + dvy * dy + dvz * dz;
       const PairParticle particle_j = particle_at(j);
       PairRates rates = FluidPairRatesOf<kHeat, kExtended, kVolume>(particle_i, particle_j, r2,
                                                                     v_dot_x, hbar, gradient_factor,

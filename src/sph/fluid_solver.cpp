@@ -65,9 +65,11 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
                               nullptr, kDensityOptionNames, 3, kDensityOptionNames[density],
                               &density, nullptr));
   PetscCall(PetscOptionsEList("-interface",
-                              "Pairs of two materials: the standard pair terms (none), the "
-                              "pressure and contact velocity of their acoustic Riemann problem, "
-                              "or the volume-weighted pressure term (p_i + p_j)/(rho_i rho_j)",
+                              "Pairs of two materials: the standard pair terms (none), or the "
+                              "pressure p* and contact velocity of their acoustic Riemann problem "
+                              "with the pressure term p* (1/rho_i^2 + 1/rho_j^2) (riemann) or "
+                              "2 p* / (rho_i rho_j) (volume: holds a density jump such as air on "
+                              "water)",
                               nullptr, kInterfaceOptionNames, 3, kInterfaceOptionNames[interface],
                               &interface, nullptr));
   PetscCall(PetscOptionsEList("-h_mode",
