@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -255,6 +256,55 @@ TEST(InterfaceVolume, DensityJumpUnderUniformPressureIsInEquilibrium) {
         geometry == Geometry::kPlanar ? "planar" : "rings", volume, standard);
     EXPECT_LT(volume, 1e-12);
     EXPECT_GT(standard, 0.1);
+  }
+}
+
+// The outside pressure of the open sides (AddOutsidePressure): a lattice at a uniform pressure
+// p, with nothing beyond its edges, feels p_o = p outside as the gauge form of its pressure terms
+// (each pair's terms with p - p_o = 0, in the weights of its form), so every particle, the edge
+// rows included, is then in equilibrium (air on water, the standard and the volume interface
+// weights, planar and rings); without it the edges are pushed outwards.
+TEST(OutsidePressure, UniformPressureAtOpenEdgesIsInEquilibrium) {
+  for (const Geometry geometry : {Geometry::kPlanar, Geometry::kAxisymmetric}) {
+    for (const PairForm form : {PairForm::kStandard, PairForm::kInterfaceVolume}) {
+      AirOnWater air_on_water;
+      Particles& p = air_on_water.p;
+      p.geometry = geometry;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const bool water = p.y[i] < 0.5 * AirOnWater::kCells * AirOnWater::kSpacing;
+        p.density[i] = water ? 1000.0 : 1.2;
+        p.material[i] = water ? 0 : 1;
+        p.sound_speed[i] = water ? 1480.0 : 340.0;
+        // Ring weights with r from the lattice's first column (the test has no axis mirror).
+        p.mass[i] = p.density[i] * AirOnWater::kSpacing * AirOnWater::kSpacing /
+                    GeometryWeight(geometry, p.x[i] + 1.0, p.smoothing_length[i]);
+        p.x[i] += geometry == Geometry::kPlanar ? 0.0 : 1.0;  // r in [1, 1.24]: away from the axis
+      }
+      BuildNeighbourList(p, 2.0, true, &air_on_water.list);
+      const std::vector<char> everywhere(p.n_owned, 1);
+      FluidRates rates;
+      ComputeFluidRates(p, air_on_water.list, KernelType::kCubicSpline, ViscosityParameters{},
+                        &rates, form);
+      // Without the outside pressure the edges feel vacuum (and the standard terms the jump).
+      double vacuum = 0.0;
+      for (std::size_t i = 0; i < p.n_owned; ++i) {
+        vacuum = std::max(vacuum, std::hypot(rates.ax[i], rates.ay[i]) * p.density[i] *
+                                      AirOnWater::kSpacing / AirOnWater::kPressure);
+      }
+      std::array<std::vector<double>, 3> added;
+      AddOutsidePressure(p, air_on_water.list, KernelType::kCubicSpline, form,
+                         AirOnWater::kPressure, everywhere, &rates, &added);
+      double worst = 0.0;
+      for (std::size_t i = 0; i < p.n_owned; ++i) {
+        worst = std::max(worst, std::hypot(rates.ax[i], rates.ay[i]) * p.density[i] *
+                                    AirOnWater::kSpacing / AirOnWater::kPressure);
+      }
+      std::printf("VERIFY outside_pressure %s %s: |a| rho dx / p with p_o = p %.3g (vacuum %.3g)\n",
+                  geometry == Geometry::kPlanar ? "planar" : "rings",
+                  form == PairForm::kStandard ? "standard" : "volume", worst, vacuum);
+      EXPECT_LT(worst, 1e-12);
+      EXPECT_GT(vacuum, 0.1);
+    }
   }
 }
 
