@@ -182,6 +182,21 @@ struct AirOnWater {
     p.n_owned = p.size();
     BuildNeighbourList(p, 2.0, true, &list);
   }
+  // Continuity-density state: each particle's density its material's (water 0, air 1), as a
+  // scene starts it, in `geometry` with area masses rho dx^2; the lattice moved `offset` along r
+  // (x), the list rebuilt.
+  void SetMaterialDensities(Geometry geometry, double offset) {
+    p.geometry = geometry;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const bool water = p.y[i] < 0.5 * kCells * kSpacing;
+      p.x[i] += offset;
+      p.density[i] = water ? 1000.0 : 1.2;
+      p.material[i] = water ? 0 : 1;
+      p.mass[i] = p.density[i] * kSpacing * kSpacing /
+                  GeometryWeight(geometry, p.x[i], p.smoothing_length[i]);
+    }
+    if (offset != 0.0) BuildNeighbourList(p, 2.0, true, &list);
+  }
   bool Interior(std::size_t i) const {
     const double margin = 3.0 * 1.3 * kSpacing, size = kCells * kSpacing;
     return p.x[i] > margin && p.x[i] < size - margin && p.y[i] > margin && p.y[i] < size - margin;
@@ -226,15 +241,8 @@ TEST(MultiphaseForm, DensityJumpUnderUniformPressureIsInEquilibrium) {
 // the volume interface the interior is in equilibrium; under the standard terms it is not.
 double WorstContinuityForce(Geometry geometry, PairForm form) {
   AirOnWater air_on_water;
-  Particles& p = air_on_water.p;
-  p.geometry = geometry;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const bool water = p.y[i] < 0.5 * AirOnWater::kCells * AirOnWater::kSpacing;
-    p.density[i] = water ? 1000.0 : 1.2;
-    p.material[i] = water ? 0 : 1;
-    p.mass[i] = p.density[i] * AirOnWater::kSpacing * AirOnWater::kSpacing /
-                GeometryWeight(geometry, p.x[i], p.smoothing_length[i]);
-  }
+  air_on_water.SetMaterialDensities(geometry, 0.0);
+  const Particles& p = air_on_water.p;
   FluidRates rates;
   ComputeFluidRates(p, air_on_water.list, KernelType::kCubicSpline, ViscosityParameters{}, &rates,
                     form);
@@ -268,19 +276,9 @@ TEST(OutsidePressure, UniformPressureAtOpenEdgesIsInEquilibrium) {
   for (const Geometry geometry : {Geometry::kPlanar, Geometry::kAxisymmetric}) {
     for (const PairForm form : {PairForm::kStandard, PairForm::kInterfaceVolume}) {
       AirOnWater air_on_water;
-      Particles& p = air_on_water.p;
-      p.geometry = geometry;
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        const bool water = p.y[i] < 0.5 * AirOnWater::kCells * AirOnWater::kSpacing;
-        p.density[i] = water ? 1000.0 : 1.2;
-        p.material[i] = water ? 0 : 1;
-        p.sound_speed[i] = water ? 1480.0 : 340.0;
-        // Ring weights with r from the lattice's first column (the test has no axis mirror).
-        p.mass[i] = p.density[i] * AirOnWater::kSpacing * AirOnWater::kSpacing /
-                    GeometryWeight(geometry, p.x[i] + 1.0, p.smoothing_length[i]);
-        p.x[i] += geometry == Geometry::kPlanar ? 0.0 : 1.0;  // r in [1, 1.24]: away from the axis
-      }
-      BuildNeighbourList(p, 2.0, true, &air_on_water.list);
+      // In rings, r in [1, 1.24] m: away from the axis (the test has no axis mirror).
+      air_on_water.SetMaterialDensities(geometry, geometry == Geometry::kPlanar ? 0.0 : 1.0);
+      const Particles& p = air_on_water.p;
       const std::vector<char> everywhere(p.n_owned, 1);
       FluidRates rates;
       ComputeFluidRates(p, air_on_water.list, KernelType::kCubicSpline, ViscosityParameters{},
