@@ -54,7 +54,7 @@ void ComputeFluidRates(const Particles& particles, const NeighbourList& list, Ke
                        PairForm form = PairForm::kStandard);
 
 // The pressure p_o outside the open sides of the domain: the particles marked in `near_open`
-// (owned, within the support of an open side) get the gauge form of their pressure force,
+// (owned; the caller marks those near an open side) get the gauge form of their pressure force,
 //   a_i += p_o sum_j m_j w_ij grad_i W_ij,   w_ij = 1/rho_i^2 + 1/rho_j^2 (the form's weight:
 //   2 / (rho_i rho_j) for a two-material pair of kInterfaceVolume, (V_i^2 + V_j^2) / (m_i m_j)
 //   for kVolume),

@@ -745,21 +745,12 @@ PetscErrorCode FluidSolver::Step(double max_dt) {
 }
 
 void FluidSolver::SpongeRates(std::vector<double>* sigma) const {
-  const DomainSpec& spec = domain_.spec();
   const Particles& p = particles_;
-  const double* coordinates[3] = {p.x.data(), p.y.data(), p.z.data()};
   const double width = options_.sponge_width;
   sigma->assign(p.n_owned, 0.0);
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    double depth = width;  // distance into the layer from its inner edge, at most width
-    for (int axis = 0; axis < spec.dim; ++axis) {
-      for (int side = 0; side < 2; ++side) {
-        if (spec.boundary[axis][side] != BoundaryKind::kOpen) continue;
-        const double distance = side == 0 ? coordinates[axis][i] - spec.lower[axis]
-                                          : spec.upper[axis] - coordinates[axis][i];
-        depth = std::min(depth, std::max(distance, 0.0));
-      }
-    }
+    // The distance from the nearest open side, at most width.
+    const double depth = std::min(width, std::max(DistanceToOpenSide(i), 0.0));
     const double ramp = (width - depth) / width;  // 0 at the inner edge, 1 at the side
     (*sigma)[i] = options_.sponge_strength * p.sound_speed[i] / width * ramp * ramp;
   }
@@ -803,25 +794,28 @@ PetscErrorCode FluidSolver::AccountSponge(double dt) {
   PetscFunctionReturn(0);
 }
 
+double FluidSolver::DistanceToOpenSide(std::size_t i) const {
+  const DomainSpec& spec = domain_.spec();
+  const double* coordinates[3] = {particles_.x.data(), particles_.y.data(), particles_.z.data()};
+  double nearest = kHuge;
+  for (int axis = 0; axis < spec.dim; ++axis) {
+    for (int side = 0; side < 2; ++side) {
+      if (spec.boundary[axis][side] != BoundaryKind::kOpen) continue;
+      const double distance = side == 0 ? coordinates[axis][i] - spec.lower[axis]
+                                        : spec.upper[axis] - coordinates[axis][i];
+      nearest = std::min(nearest, distance);
+    }
+  }
+  return nearest;
+}
+
 void FluidSolver::AddOpenPressure(Rates* rates) const {
   // The owned particles within twice the support of an open side (beyond it the sum is the
   // interior's discretisation error; the axis or centre of a ring or shell form is never open).
-  const DomainSpec& spec = domain_.spec();
   const Particles& p = particles_;
-  const double* coordinates[3] = {p.x.data(), p.y.data(), p.z.data()};
   std::vector<char> near_open(p.n_owned, 0);
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const double band = 2.0 * kKernelSupport * p.smoothing_length[i];
-    for (int axis = 0; axis < spec.dim; ++axis) {
-      if (spec.boundary[axis][0] == BoundaryKind::kOpen &&
-          coordinates[axis][i] - spec.lower[axis] < band) {
-        near_open[i] = 1;
-      }
-      if (spec.boundary[axis][1] == BoundaryKind::kOpen &&
-          spec.upper[axis] - coordinates[axis][i] < band) {
-        near_open[i] = 1;
-      }
-    }
+    near_open[i] = DistanceToOpenSide(i) < 2.0 * kKernelSupport * p.smoothing_length[i];
   }
   AddOutsidePressure(p, active_list_, options_.kernel, PairFormOf(), options_.open_pressure,
                      near_open, rates, &open_pressure_acceleration_);

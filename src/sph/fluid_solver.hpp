@@ -27,8 +27,9 @@ enum class SmoothingLengthMode : int { kFixed = 0, kDensity = 1 };
 // read by scenes whose lattice masses depend on them).
 inline constexpr const char* kKernelOptionNames[] = {"cubic", "wendland"};
 inline constexpr const char* kDensityOptionNames[] = {"continuity", "summation", "number"};
-// How a pair of two materials is treated (-sph_interface): as any pair, by the acoustic Riemann
-// problem between them, or with the volume-weighted pressure term (fluid_rates.hpp, PairForm).
+// How a pair of two materials is treated (-sph_interface): as any pair, or by the acoustic
+// Riemann problem between them with the standard or the volume-weighted pressure term
+// (fluid_rates.hpp, PairForm).
 enum class InterfaceMode : int { kNone = 0, kRiemann = 1, kVolume = 2 };
 inline constexpr const char* kInterfaceOptionNames[] = {"none", "riemann", "volume"};
 enum class Integrator : int { kKickDriftKick = 0, kPredictorCorrector = 1 };
@@ -36,8 +37,9 @@ enum class Integrator : int { kKickDriftKick = 0, kPredictorCorrector = 1 };
 struct FluidOptions {
   KernelType kernel = KernelType::kCubicSpline;
   DensityMode density = DensityMode::kSummation;
-  // Pairs of two materials: the standard terms, the acoustic Riemann pressure and contact
-  // velocity, or the volume-weighted pressure term (-sph_interface; fluid_rates.hpp, PairForm).
+  // Pairs of two materials: the standard terms, or the acoustic Riemann pressure and contact
+  // velocity with the standard or the volume-weighted pressure term (-sph_interface;
+  // fluid_rates.hpp, PairForm).
   InterfaceMode interface = InterfaceMode::kNone;
   SmoothingLengthMode h_mode = SmoothingLengthMode::kDensity;
   Integrator integrator = Integrator::kKickDriftKick;
@@ -150,6 +152,9 @@ class FluidSolver {
   void ComputeForces(Rates* rates) const;
   // Advances each particle's viscosity alpha over dt (-sph_av_switch).
   void UpdateViscositySwitch(double dt);
+  // The distance of owned particle i from the nearest open side (negative beyond it; infinite
+  // without open sides).
+  double DistanceToOpenSide(std::size_t i) const;
   // The absorbing layer's damping rate sigma of each owned particle (0 outside the layer).
   void SpongeRates(std::vector<double>* sigma) const;
   // Adds the layer's damping to the rates: dv/dt -= sigma v, drho/dt -= sigma (rho - rho_rest),

@@ -219,10 +219,12 @@ PetscErrorCode CreateFreeField(MPI_Comm comm, const materials::MaterialLibrary& 
                              nullptr, hydrostatic, &hydrostatic, nullptr));
   PetscOptionsEnd();
   PetscOptionsBegin(comm, "air_", "Air above the free surface (free_field scene)", nullptr);
-  PetscCall(PetscOptionsReal("-layer",
-                             "Thickness [m] of an air layer on the water box's upper side of its "
-                             "last axis (y in 2D, z in 3D); 0 = none (needs -sph_density number)",
-                             nullptr, air_layer, &air_layer, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-layer",
+      "Thickness [m] of an air layer on the water box's upper side of its "
+      "last axis (y in 2D and axisymmetric, z in 3D); 0 = none (needs -sph_interface "
+      "volume with continuity density, or -sph_density number)",
+      nullptr, air_layer, &air_layer, nullptr));
   PetscCall(PetscOptionsString("-material",
                                "Air material (a gas; the built-in air is an ideal gas)", nullptr,
                                air_material, air_material, sizeof(air_material), nullptr));
