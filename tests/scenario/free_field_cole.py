@@ -27,11 +27,17 @@ MASS = 0.5
 r0 = charge_radius(MASS)
 errors = {}
 failed = False
+
+
+def spherical_run(per_radius):
+    """The spherical free-field run at `per_radius` particles per charge radius."""
+    return ["-scene_symmetry", "spherical", "-charge_mass", str(MASS),
+            "-sph_dx", f"{r0 / per_radius:.9g}", "-water_box", f"0,{45 * r0:.9g}",
+            "-end_time", "1.1e-3"] + gauges(r0, REFERENCE_RADII)
+
+
 for per_radius in (20, 40):
-    options = ["-scene_symmetry", "spherical", "-charge_mass", str(MASS),
-               "-sph_dx", f"{r0 / per_radius:.9g}", "-water_box", f"0,{45 * r0:.9g}",
-               "-end_time", "1.1e-3"] + gauges(r0, REFERENCE_RADII)
-    summary = run_free_field(args, options, f"cole_{per_radius}")
+    summary = run_free_field(args, spherical_run(per_radius), f"cole_{per_radius}")
     rows = []
     for k, (probe, cole) in enumerate(zip(summary["probes"], summary["figures"]["cole"])):
         peak = probe["peak_pressure"] - probe["ambient_pressure"]
@@ -60,9 +66,7 @@ if not abs(errors[40][0][2]) < 0.10:
     failed = True
 tait = {}
 for per_radius in (20, 40):
-    options = ["-scene_symmetry", "spherical", "-charge_mass", str(MASS),
-               "-sph_dx", f"{r0 / per_radius:.9g}", "-water_box", f"0,{45 * r0:.9g}",
-               "-end_time", "1.1e-3", "-material_water_eos", "tait"] + gauges(r0, REFERENCE_RADII)
+    options = spherical_run(per_radius) + ["-material_water_eos", "tait"]
     cole = run_free_field(args, options, f"cole_tait_{per_radius}")["figures"]["cole"]
     tait[per_radius] = [(entry["peak_error"], entry["decay_error"]) for entry in cole]
     print(f"Tait water, {per_radius} per r0, vs Cole: P_m "
