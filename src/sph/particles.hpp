@@ -19,14 +19,22 @@ inline int GeometryExponent(Geometry geometry) {
   return static_cast<int>(geometry);
 }
 
+// The radius below which a ring's or shell's weight stops growing, in smoothing lengths: no
+// lattice particle starts there (the first column sits at r = dx/2 = 0.385 h), but a ring that
+// drifts onto the axis would otherwise get an unbounded area mass (m / (2 pi r)), swell its h
+// and press on its neighbours: in a 1 kg free field at r0/64 one reached r = 0.01 dx with 7 times
+// the median h and water beside it at 2400 kg/m^3 and e < 0 (docs/theory/sph.md, "Reduced
+// dimensions").
+inline constexpr double kAxisWeightFloor = 0.25;
+
 // 1 / (c r^k): a particle of mass m stands for the plane "area mass" m / (c r^k) in the pair
-// sums (c = 2 pi for rings, 4 pi for shells). r is floored at 1e-9 h so that a particle on the
-// axis cannot divide by zero.
+// sums (c = 2 pi for rings, 4 pi for shells), with r floored at kAxisWeightFloor h.
 inline double GeometryWeight(Geometry geometry, double r, double h) {
   constexpr double kTwoPi = 6.283185307179586;
   if (geometry == Geometry::kPlanar) return 1.0;
   const double radius = r < 0.0 ? -r : r;
-  const double floored = radius > 1e-9 * h ? radius : 1e-9 * h;
+  const double floor = kAxisWeightFloor * h;
+  const double floored = radius > floor ? radius : floor;
   return geometry == Geometry::kAxisymmetric ? 1.0 / (kTwoPi * floored)
                                              : 1.0 / (2.0 * kTwoPi * floored * floored);
 }
