@@ -818,8 +818,9 @@ def main():
             out=a.out if n == a.cells_per_r0[-1] else None))
     print_table(results)
     last = decay_exponent(results[-1])
-    print("\nP_m decay exponent at %d cells/r0: %.3f (10 vs 25 r0), %.3f (fit over the gauges); "
-          "Cole: 1.13" % (results[-1]["cells_per_r0"], last["10-25"], last["fit"]))
+    between = " %.3f (10 vs 25 r0)," % last["10-25"] if "10-25" in last else ""
+    print("\nP_m decay exponent at %d cells/r0:%s %.3f (fit over the gauges); Cole: 1.13" % (
+        results[-1]["cells_per_r0"], between, last["fit"]))
 
 
 if __name__ == "__main__":
