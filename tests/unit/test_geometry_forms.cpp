@@ -128,6 +128,23 @@ TEST_P(GeometryForms, RadialExpansionHasTheGeometricDivergence) {
   EXPECT_LT(worst_plane, 0.03);
 }
 
+// The weight is 1 / (c r^k) from h/4 outwards, so the lattice (first column at r = dx/2 with
+// h = 1.3 dx) is untouched, and holds its h/4 value closer to the axis: a particle on the axis
+// gets a finite area mass, not 1 / (c 1e-9 h)^k.
+TEST_P(GeometryForms, WeightIsBoundedNextToTheAxis) {
+  const Geometry geometry = GetParam();
+  const int k = GeometryExponent(geometry);
+  const double c = geometry == Geometry::kAxisymmetric ? 2.0 * M_PI : 4.0 * M_PI;
+  const double h = 1.3 * kSpacing;
+  for (const double r : {0.5 * kSpacing, 0.3 * h, 0.25 * h, 3.0 * kSpacing}) {
+    EXPECT_NEAR(GeometryWeight(geometry, r, h) * c * std::pow(r, k), 1.0, 1e-14) << r;
+  }
+  const double at_floor = GeometryWeight(geometry, 0.25 * h, h);
+  for (const double r : {0.0, 1e-9 * h, 0.1 * h, -0.2 * h}) {
+    EXPECT_EQ(GeometryWeight(geometry, r, h), at_floor) << r;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(RingsAndShells, GeometryForms,
                          ::testing::Values(Geometry::kAxisymmetric, Geometry::kSpherical));
 
