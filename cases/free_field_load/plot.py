@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Figures of the near-field load law case from the output of run.py (fit.json and each run's
 probes.csv): the pressure histories at the gauges, P_m and theta/W^(1/3) against R/r0 with
-Cole's law and the fits. Writes free_field_load_{histories,peak,theta}.png into the output
+Cole's law and the fits, and the near-field convergence study (histories at its finest level, P_m
+against the spacing). Writes free_field_load_{histories,peak,theta,near}.png into the output
 directory and, with --docs, copies them into docs/images/.
 Usage: /usr/bin/python3 cases/free_field_load/plot.py [OUT_DIR] [--docs]
 (default out/free_field_load)."""
@@ -168,6 +169,47 @@ def main():
                                                else "decay time to P_m/e"), fontsize=9)
         figure.tight_layout()
         path = os.path.join(out, f"free_field_load_{name}.png")
+        figure.savefig(path, dpi=120)
+        plt.close(figure)
+        written.append(path)
+
+    # 4. The near-field convergence study: histories at the finest level, P_m against spacing.
+    near = report.get("near_field")
+    if near:
+        near_runs = {r["particles_per_radius"]: r for r in near["runs"]}
+        top = near_runs[near["levels"][-1]]
+        figure, axes = plt.subplots(1, 2, figsize=(11.0, 4.4))
+        data = histories(out, top)
+        radii = sorted({g["charge_radii"] for g in top["gauges"]})
+        colours = dict(zip(radii, plt.cm.viridis(np.linspace(0.0, 0.9, len(radii)))))
+        for g in top["gauges"]:
+            axes[0].plot(data["time"] * 1e3, (data[f"p_{g['probe']}"] - 101325.0) / 1e6,
+                         "-" if g["direction"] == "equator" else "--", lw=0.9,
+                         color=colours[g["charge_radii"]],
+                         label=f"{g['charge_radii']:g} r0" if g["direction"] == "equator" else None)
+        axes[0].set_yscale("symlog", linthresh=10.0)
+        axes[0].set_xlabel("t [ms]")
+        axes[0].set_ylabel("p - p0 [MPa]")
+        axes[0].set_title(f"W = 1 kg, r0/{top['particles_per_radius']}: equator (solid), axis "
+                          "(dashed)", fontsize=9)
+        axes[0].legend(fontsize=7, ncol=2)
+        axes[0].grid(alpha=0.3)
+        spacing = [1.0 / n for n in near["levels"]]
+        for row in near["gauges"]:
+            if row["direction"] != "equator":
+                continue
+            colour = colours[row["charge_radii"]]
+            axes[1].plot(spacing, [v / row["reference_mpa"] for v in row["peaks_mpa"]], "o-",
+                         color=colour, ms=4, label=f"{row['charge_radii']:g} r0")
+        axes[1].axhline(1.0, color="k", lw=0.8)
+        axes[1].set_xlim(left=0.0)
+        axes[1].set_xlabel("dx / r0")
+        axes[1].set_ylabel("P_m / reference (1D Lagrangian, r0/640)")
+        axes[1].set_title("peak against spacing, equator", fontsize=9)
+        axes[1].legend(fontsize=7, ncol=2)
+        axes[1].grid(alpha=0.3)
+        figure.tight_layout()
+        path = os.path.join(out, "free_field_load_near.png")
         figure.savefig(path, dpi=120)
         plt.close(figure)
         written.append(path)

@@ -4,15 +4,21 @@ pressure gauges at 1.5 to 12 charge radii on the equator and on the axis, at sev
 for a reference charge and a second charge of 8 times the mass (cube-root scaling doubles every
 length and time), plus a 1D spherical study (r0/8 to r0/160, cheap) as a cross-check. Fits
 P_m = K (W^(1/3)/R)^alpha and theta/W^(1/3) = K_theta (W^(1/3)/R)^beta by least squares within
-1.5-6 and within 6-12 charge radii, writes fit.json and calls plot.py.
+1.5-6 and within 6-12 charge radii. Then a near-field convergence study of the 2D form in a
+quarter domain (r, z from 0 to 10 r0, a symmetry plane at z = 0; gauges 1.5 to 8 r0; Riemann
+products-water pairs) at up to 64 particles per radius, with the observed order and the limit of P_m at each gauge. Writes fit.json
+and calls plot.py.
 
 Usage: /usr/bin/python3 cases/free_field_load/run.py [--undex PATH] [--out DIR] [--quick]
+       [--near-levels 24,32,48,64] [--ranks N]
   --undex   the solver (default build/undex)
   --out     the output directory (default out/free_field_load); each run in a subdirectory
   --quick   only the coarsest resolution of the reference charge (a smoke check)
   --levels  particles per charge radius of the resolution study (default 8,12,16,24); the finest
             is the one fitted and the one the second mass runs at
-  --reuse   skip a run whose summary.json exists and was made by the same command
+  --reuse   skip a run whose summary.json exists and was made by the same options
+  --near-levels  particles per radius of the near-field study ('none' skips it)
+  --ranks   MPI ranks of the near-field runs
 """
 import argparse
 import json
@@ -34,6 +40,22 @@ SECOND_MASS = 8.0  # kg: twice the reference charge radius
 GAUGES = [1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0]  # R / r0
 BOX = 14.0  # water box half-size (r from 0 to 14 r0, z from -14 r0 to 14 r0), in r0
 END_TIME = 5.0e-4  # s for 1 kg (scaled by W^(1/3)): the 12 r0 gauge peaks near 0.33 ms
+# The near-field convergence study: a smaller domain (r and z from 0 to NEAR_BOX r0, a symmetry
+# plane at z = 0, so a quarter of the r-z plane) lets the 2D form reach converged resolution at
+# the gauges within 8 r0; the symmetry plane and the smaller box leave the peaks unchanged
+# (r0/12: equal to the full 14 r0 box to 1e-14).
+NEAR_BOX = 10.0
+NEAR_GAUGES = [1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0]
+NEAR_END_TIME = 3.0e-4  # s for 1 kg: the 8 r0 gauge peaks at 0.19 ms, P_m/e by 0.26 ms
+NEAR_LEVELS = "24,32,48,64"
+# The independent reference of these peaks: bench/verification/lagrange_sphere.py --mass 1
+# --cells-per-r0 640 --gauges 1.5 2 3 4 5 6 8 10 12 --water-radius 14 --end-time 5e-4 (the same
+# equations, a 1D spherical Lagrangian code; peaks within 0.8% of its own 320 cells per r0), and
+# its decay times theta.
+REFERENCE_PEAKS_MPA = {1.5: 3289.0, 2.0: 1639.3, 3.0: 705.6, 4.0: 420.2, 5.0: 290.8, 6.0: 219.6,
+                       8.0: 148.3, 10.0: 109.45, 12.0: 85.53}
+REFERENCE_DECAY_TIMES_MS = {1.5: 0.00627, 2.0: 0.01346, 3.0: 0.03269, 4.0: 0.04313, 5.0: 0.05079,
+                            6.0: 0.05686, 8.0: 0.06492, 10.0: 0.07208, 12.0: 0.07848}
 SPHERICAL_LEVEL = 80  # particles per radius of the 1D spherical cross-check
 # The 1D spherical resolution study (cheap): the 2D levels and finer, to see where the peak
 # converges and how far the axisymmetric form at the same resolution is from the 1D one.
@@ -43,6 +65,11 @@ NEAR = (1.5, 6.0)  # fit ranges in R / r0, both ends included
 FAR = (6.0, 12.0)
 UNDEX_SETTINGS = ["-sph_density", "continuity"]
 EXTRA_SETTINGS = []  # --interface riemann adds -sph_interface riemann
+# The near-field study treats the products-water pairs by their Riemann problem: behind the shock
+# the plain pairs put the products 1.4-4.4 times above the reference's pressure where the bubble
+# reaches a gauge (2-3 r0), more on the axis than on the equator; the Riemann pairs stay within
+# 10-20% of it (docs/cases/free_field_load.md, "Near-field convergence").
+NEAR_SETTINGS = ["-sph_interface", "riemann"]
 P_COLE, ALPHA_COLE, THETA_COLE, BETA_COLE = 52.4, 1.13, 0.084, -0.23  # MPa, -, ms, -
 
 
@@ -51,45 +78,53 @@ def charge_radius(mass):
     return (3.0 * mass / (4.0 * math.pi * TNT_DENSITY)) ** (1.0 / 3.0)
 
 
-def run_spec(name, mass, level, symmetry):
-    """The undex command line of one run: the charge, the lattice, the box and the gauges."""
+def run_spec(name, mass, level, symmetry, near=False):
+    """The undex command line of one run: the charge, the lattice, the box and the gauges (near:
+    the near-field study's quarter domain, gauges and end time)."""
     r0 = charge_radius(mass)
     scale = mass ** (1.0 / 3.0)
     g = lambda v: f"{v:.9g}"
-    box = BOX * r0
+    box_r0 = NEAR_BOX if near else BOX
+    box = box_r0 * r0
     probes = []
     directions = []
-    for f in GAUGES:
+    for f in NEAR_GAUGES if near else GAUGES:
         probes += ["-sph_probe", f"{g(f * r0)},0,0"]
         directions.append(("equator", f))
         if symmetry == "axisymmetric":
             probes += ["-sph_probe", f"0,{g(f * r0)},0"]
             directions.append(("axis", f))
-    water_box = f"0,{g(box)}" + (f",{g(-box)},{g(box)}" if symmetry == "axisymmetric" else "")
-    end_time = END_TIME * scale
+    if near:
+        # r = 0 is the axis (a mirror), z = 0 a symmetry plane through the charge centre.
+        domain = ["-water_box", f"0,{g(box)},0,{g(box)}", "-water_boundary", "wall,open,wall,open"]
+    else:
+        domain = ["-water_box", f"0,{g(box)}" +
+                  (f",{g(-box)},{g(box)}" if symmetry == "axisymmetric" else "")]
+    end_time = (NEAR_END_TIME if near else END_TIME) * scale
     args = ["-scene", "free_field", "-scene_symmetry", symmetry, "-charge_mass", g(mass),
-            "-sph_dx", g(r0 / level), "-water_box", water_box] + probes + UNDEX_SETTINGS + \
-        EXTRA_SETTINGS + [
+            "-sph_dx", g(r0 / level)] + domain + probes + UNDEX_SETTINGS + \
+        (NEAR_SETTINGS if near else EXTRA_SETTINGS) + [
                 "-end_time", g(end_time), "-output_interval", g(end_time),
                 "-progress_interval", "30"]
     return {"name": name, "mass": mass, "level": level, "symmetry": symmetry, "r0": r0,
-            "args": args, "gauges": directions}
+            "box_r0": box_r0, "args": args, "gauges": directions}
 
 
-def run(undex, out, spec, reuse):
-    """Runs one case (or reuses it); returns the spec with the measured wall time."""
+def run(undex, out, spec, reuse, ranks=1):
+    """Runs one case (or reuses it) on `ranks` MPI ranks; returns its directory."""
     directory = os.path.join(out, spec["name"])
-    command = [undex] + spec["args"] + ["-output_dir", directory]
+    launcher = ["mpiexec", "-n", str(ranks), "--oversubscribe"] if ranks > 1 else []
+    command = launcher + [undex] + spec["args"] + ["-output_dir", directory]
     meta_path = os.path.join(directory, "command.json")
     if reuse and os.path.exists(os.path.join(directory, "summary.json")) and os.path.exists(meta_path):
         with open(meta_path) as f:
-            # The same options (the binary's path and -output_dir may differ).
-            if json.load(f)["command"][1:-2] == command[1:-2]:
+            # The same options (the launcher, the binary's path and -output_dir may differ).
+            if json.load(f).get("args") == spec["args"]:
                 print(f"reuse {spec['name']}", flush=True)
                 return directory
     os.makedirs(directory, exist_ok=True)
-    print(f"run {spec['name']}: W = {spec['mass']} kg, r0/{spec['level']}, {spec['symmetry']}",
-          flush=True)
+    print(f"run {spec['name']}: W = {spec['mass']} kg, r0/{spec['level']}, {spec['symmetry']}"
+          f"{f', {ranks} ranks' if ranks > 1 else ''}", flush=True)
     start = time.time()
     cpu_start = resource.getrusage(resource.RUSAGE_CHILDREN)
     with open(os.path.join(directory, "log.txt"), "w") as log:
@@ -100,7 +135,8 @@ def run(undex, out, spec, reuse):
     if status != 0:
         sys.exit(f"run.py: {spec['name']} failed (exit {status}); see {directory}/log.txt")
     with open(meta_path, "w") as f:
-        json.dump({"command": command, "wall_s": wall, "cpu_s": cpu}, f, indent=1)
+        json.dump({"command": command, "args": spec["args"], "ranks": ranks, "wall_s": wall,
+                   "cpu_s": cpu}, f, indent=1)
     print(f"  done in {wall:.1f} s wall, {cpu:.1f} s CPU", flush=True)
     return directory
 
@@ -129,12 +165,12 @@ def shape_factor(data, k, ambient, peak_time, theta):
     return float(np.trapz(p[window], t[window]) / (peak * theta * (1.0 - math.exp(-1.0))))
 
 
-def reflection_time(radii, r0):
-    """When the tension wave sent back by the open far side (a free surface, BOX r0 from the
-    centre) reaches a gauge at radii r0, after its peak [s]: the path 2 (BOX - radii) r0 at
+def reflection_time(radii, r0, box_r0):
+    """When the tension wave sent back by the open far side (a free surface, box_r0 r0 from the
+    centre) reaches a gauge at radii r0, after its peak [s]: the path 2 (box_r0 - radii) r0 at
     2100 m/s, a bound from below (docs/verification/free_field.md, section 5: 80 us behind a
     gauge 2 r0 from the side of a 0.5 kg charge)."""
-    return 2.0 * (BOX - radii) * r0 / REFLECTION_SPEED
+    return 2.0 * (box_r0 - radii) * r0 / REFLECTION_SPEED
 
 
 def least_squares_decay(data, k, ambient, peak_time, peak, end_time):
@@ -169,7 +205,7 @@ def collect(directory, spec):
         assert abs(distance / (radii * spec["r0"]) - 1.0) < 1e-6
         over = probe["peak_pressure"] - probe["ambient_pressure"]
         theta = probe["decay_time"]
-        reflection = probe["time_of_peak"] + reflection_time(radii, spec["r0"])
+        reflection = probe["time_of_peak"] + reflection_time(radii, spec["r0"], spec["box_r0"])
         theta_ls, amplitude = least_squares_decay(data, k, probe["ambient_pressure"],
                                                   probe["time_of_peak"], over, reflection)
         gauges.append({
@@ -243,6 +279,41 @@ def fit_run(result, directions=("equator", "axis")):
     return fits
 
 
+def near_study(results):
+    """The near-field convergence study: at every gauge, P_m and theta at each level, the change
+    between the two finest levels, and the finest level's errors against the reference; the near
+    law fitted to the finest level and to the reference's peaks."""
+    rows = []
+    for k, gauge in enumerate(results[-1]["gauges"]):
+        peaks = [r["gauges"][k]["peak_overpressure_mpa"] for r in results]
+        thetas = [r["gauges"][k]["decay_time_ms"] for r in results]
+        reference = REFERENCE_PEAKS_MPA[gauge["charge_radii"]]
+        reference_theta = REFERENCE_DECAY_TIMES_MS[gauge["charge_radii"]]
+        rows.append({
+            "direction": gauge["direction"], "charge_radii": gauge["charge_radii"],
+            "peaks_mpa": peaks, "decay_times_ms": thetas,
+            "decay_times_ls_ms": [r["gauges"][k]["decay_time_ls_ms"] for r in results],
+            "finest_change": peaks[-1] / peaks[-2] - 1.0,
+            "finest_decay_time_change": thetas[-1] / thetas[-2] - 1.0,
+            "reference_mpa": reference, "reference_decay_time_ms": reference_theta,
+            "finest_error": peaks[-1] / reference - 1.0,
+            "finest_decay_time_error": thetas[-1] / reference_theta - 1.0,
+        })
+    finest = results[-1]
+    # The reference has one value per radius: its fit takes each radius once.
+    chosen = [g for g in finest["gauges"] if NEAR[0] <= g["charge_radii"] <= NEAR[1] and
+              g["direction"] == "equator"]
+    z = [1.0 / g["scaled_distance"] for g in chosen]
+    return {"levels": [r["particles_per_radius"] for r in results],
+            "box_charge_radii": NEAR_BOX, "end_time_s": NEAR_END_TIME, "gauges": rows,
+            "fit": fit_run(finest),
+            "fit_reference": power_fit(z, [REFERENCE_PEAKS_MPA[g["charge_radii"]]
+                                           for g in chosen]),
+            "fit_reference_decay_time": power_fit(
+                z, [REFERENCE_DECAY_TIMES_MS[g["charge_radii"]] / REFERENCE_MASS ** (1.0 / 3.0)
+                    for g in chosen])}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--undex", default=os.path.join(REPO, "build", "undex"))
@@ -250,6 +321,12 @@ def main():
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--levels", default="8,12,16,24")
     parser.add_argument("--reuse", action="store_true")
+    parser.add_argument("--near-levels", default=NEAR_LEVELS,
+                        help="particles per radius of the near-field convergence study (quarter "
+                             "domain of 10 r0, gauges to 8 r0, 0.3 ms, Riemann interface); "
+                             "'none' skips it")
+    parser.add_argument("--ranks", type=int, default=1,
+                        help="MPI ranks of the near-field study's runs (mpiexec -n)")
     parser.add_argument("--interface", choices=["none", "riemann"], default="none",
                         help="-sph_interface of every run (riemann: the figures go to --out "
                              "only, not to docs/images)")
@@ -268,11 +345,17 @@ def main():
         specs.append(run_spec(f"w8_r{finest}", SECOND_MASS, finest, "axisymmetric"))
         for n in sorted(set(SPHERICAL_LEVELS + [SPHERICAL_LEVEL])):
             specs.append(run_spec(f"w1_spherical_r{n}", REFERENCE_MASS, n, "spherical"))
+    near_levels = [] if options.quick or options.near_levels == "none" else \
+        sorted(int(v) for v in options.near_levels.split(","))
+    near_specs = [run_spec(f"near_w1_r{n}", REFERENCE_MASS, n, "axisymmetric", near=True)
+                  for n in near_levels]
     os.makedirs(out, exist_ok=True)
     results = []
-    for spec in specs:
-        directory = run(undex, out, spec, options.reuse)
-        results.append(collect(directory, spec))
+    near_results = []
+    for spec in specs + near_specs:
+        directory = run(undex, out, spec, options.reuse,
+                        options.ranks if spec in near_specs else 1)
+        (near_results if spec in near_specs else results).append(collect(directory, spec))
         # The solver's charge radius must be the one the gauges were placed with.
         with open(os.path.join(directory, "summary.json")) as f:
             cole = json.load(f)["figures"]["cole"][0]
@@ -317,6 +400,9 @@ def main():
     finest_spherical = by_name.get(f"w1_spherical_r{max(SPHERICAL_LEVELS)}")
     if finest_spherical:
         report["fit_spherical_finest"] = fit_run(finest_spherical, ("equator",))
+    if len(near_results) >= 2:
+        report["near_field"] = near_study(near_results)
+        report["near_field"]["runs"] = near_results
     with open(os.path.join(out, "fit.json"), "w") as f:
         json.dump(report, f, indent=1)
     for label in ("near", "far"):
@@ -327,6 +413,15 @@ def main():
               f"{fit['decay_time']['K']:.4g} (+-{fit['decay_time']['K_stderr']:.2g}) "
               f"(W^1/3/R)^{fit['decay_time']['exponent']:.4f} "
               f"(+-{fit['decay_time']['exponent_stderr']:.2g}) ms", flush=True)
+    if "near_field" in report:
+        fit = report["near_field"]["fit"]["near"]["peak"]
+        print(f"near field, r0/{near_levels[-1]}: P_m = {fit['K']:.4g} (+-{fit['K_stderr']:.2g}) "
+              f"(W^1/3/R)^{fit['exponent']:.4f} (+-{fit['exponent_stderr']:.2g}) MPa", flush=True)
+        for row in report["near_field"]["gauges"]:
+            print(f"  {row['direction']:7s} {row['charge_radii']:4g} r0: P_m "
+                  f"{row['peaks_mpa'][-1]:8.1f} MPa, {100 * row['finest_error']:+.1f}% of the "
+                  f"reference ({100 * row['finest_change']:+.1f}% from the next coarser level); "
+                  f"theta {100 * row['finest_decay_time_error']:+.1f}%", flush=True)
     print(f"wrote {os.path.join(out, 'fit.json')}", flush=True)
     to_docs = not options.quick and options.interface == "none"
     subprocess.check_call([sys.executable, os.path.join(HERE, "plot.py"), out] +
