@@ -6,8 +6,9 @@ length and time), plus a 1D spherical study (r0/8 to r0/160, cheap) as a cross-c
 P_m = K (W^(1/3)/R)^alpha and theta/W^(1/3) = K_theta (W^(1/3)/R)^beta by least squares within
 1.5-6 and within 6-12 charge radii. Then a near-field convergence study of the 2D form in a
 quarter domain (r, z from 0 to 10 r0, a symmetry plane at z = 0; gauges 1.5 to 8 r0; Riemann
-products-water pairs) at up to 64 particles per radius, with the observed order and the limit of P_m at each gauge. Writes fit.json
-and calls plot.py.
+products-water pairs) at 24 to 64 particles per radius: P_m and theta at each level, their
+errors against an independent reference, the near law of the finest level. Writes fit.json and
+calls plot.py.
 
 Usage: /usr/bin/python3 cases/free_field_load/run.py [--undex PATH] [--out DIR] [--quick]
        [--near-levels 24,32,48,64] [--ranks N]
@@ -107,7 +108,7 @@ def run_spec(name, mass, level, symmetry, near=False):
                 "-end_time", g(end_time), "-output_interval", g(end_time),
                 "-progress_interval", "30"]
     return {"name": name, "mass": mass, "level": level, "symmetry": symmetry, "r0": r0,
-            "box_r0": box_r0, "args": args, "gauges": directions}
+            "near": near, "box_r0": box_r0, "args": args, "gauges": directions}
 
 
 def run(undex, out, spec, reuse, ranks=1):
@@ -353,9 +354,8 @@ def main():
     results = []
     near_results = []
     for spec in specs + near_specs:
-        directory = run(undex, out, spec, options.reuse,
-                        options.ranks if spec in near_specs else 1)
-        (near_results if spec in near_specs else results).append(collect(directory, spec))
+        directory = run(undex, out, spec, options.reuse, options.ranks if spec["near"] else 1)
+        (near_results if spec["near"] else results).append(collect(directory, spec))
         # The solver's charge radius must be the one the gauges were placed with.
         with open(os.path.join(directory, "summary.json")) as f:
             cole = json.load(f)["figures"]["cole"][0]
