@@ -262,10 +262,11 @@ def power_fit(x, y):
             "max_relative_residual": float(np.max(np.abs(np.expm1(residual))))}
 
 
-def fit_run(result, directions=("equator", "axis")):
-    """The near and far fits of P_m and theta/W^(1/3) of one run (both directions pooled)."""
+def fit_run(result, directions=("equator", "axis"), far=FAR):
+    """The near and far fits of P_m and theta/W^(1/3) of one run (both directions pooled); `far`
+    is the far range in R/r0 (the near-field study's gauges end at 8 r0)."""
     fits = {}
-    for label, (low, high) in (("near", NEAR), ("far", FAR)):
+    for label, (low, high) in (("near", NEAR), ("far", far)):
         chosen = [g for g in result["gauges"] if low <= g["charge_radii"] <= high and
                   g["direction"] in directions]
         z = [1.0 / g["scaled_distance"] for g in chosen]  # W^(1/3)/R [kg^(1/3)/m]
@@ -307,7 +308,7 @@ def near_study(results):
     z = [1.0 / g["scaled_distance"] for g in chosen]
     return {"levels": [r["particles_per_radius"] for r in results],
             "box_charge_radii": NEAR_BOX, "end_time_s": NEAR_END_TIME, "gauges": rows,
-            "fit": fit_run(finest),
+            "runs": results, "fit": fit_run(finest, far=(FAR[0], max(NEAR_GAUGES))),
             "fit_reference": power_fit(z, [REFERENCE_PEAKS_MPA[g["charge_radii"]]
                                            for g in chosen]),
             "fit_reference_decay_time": power_fit(
@@ -402,7 +403,6 @@ def main():
         report["fit_spherical_finest"] = fit_run(finest_spherical, ("equator",))
     if len(near_results) >= 2:
         report["near_field"] = near_study(near_results)
-        report["near_field"]["runs"] = near_results
     with open(os.path.join(out, "fit.json"), "w") as f:
         json.dump(report, f, indent=1)
     for label in ("near", "far"):
