@@ -20,7 +20,7 @@ constexpr const char* kShellScene = "shell";
 // The default scene (no -scene and no -options_file): 1 kg of TNT (radius 52.7 mm) detonated at
 // its centre in water, axisymmetric (r-z) at 8 particles per charge radius, with a gauge at 10
 // charge radii on the equator, and a 4-radii absorbing layer inside the open sides at 16 radii;
-// about 33 000 particles and 918 steps (about 10 s on one core). Each option applies only where
+// about 33 000 particles and 916 steps (about 10 s on one core). Each option applies only where
 // the command line does not set it.
 constexpr const char* kDefaultSceneOptions[][2] = {
     {"-scene", "free_field"},    {"-scene_symmetry", "axisymmetric"}, {"-charge_mass", "1"},

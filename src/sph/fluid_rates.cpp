@@ -19,19 +19,41 @@ const double* PairMasses(const Particles& particles, std::vector<double>* storag
   return storage->data();
 }
 
-// The continuity equation's geometric term of the axisymmetric and spherical forms, on the
-// owned particles: div v = (plane divergence) + k v_r / r, so drho/dt gains -k rho v_r / r.
-// The momentum equation has none (no swirl; the pressure gradient is the plane one); the
-// energy equation's hoop part is the exact correction in the pair loop. docs/theory/sph.md,
-// "Reduced dimensions".
-void AddGeometricSources(const Particles& particles, FluidRates* rates) {
+// What the ring and shell forms' pair loop leaves for the geometric terms of the owned particles
+// (AddGeometricTerms): the energy rate that makes the total energy exactly conserved (-v . G and
+// the two-material pairs' shares, see FluidRatesLoop), and the SPH estimate of dv_r/dr.
+struct GeometryTerms {
+  std::vector<double> conservative_energy_rate, radial_gradient;
+};
+
+// The hoop (geometric) terms of the axisymmetric and spherical forms, on the owned particles:
+// div v = (plane divergence) + k H with the hoop rate H = v_r / r, so drho/dt gains -k rho H and
+// de/dt -k (p / rho) H; the momentum equation has none (no swirl). The energy takes the exact
+// correction for it (AxisForm::kConservative), except within 2h of the axis of the ring form
+// with AxisForm::kCompatible: there, with s = 1 up to r = h and 0 from 2h, H = s dv_r/dr +
+// (1 - s) v_r / r (v_r / r -> dv_r/dr on the axis, and the kernel estimate does not divide the
+// noise of v_r by a small r) and de/dt = -s (p / rho) H + (1 - s) (conservative rate): the
+// energy follows the same dilatation as the density. Shells need no blend: their weight
+// 1 / (4 pi r^2) is even in r, so the correction's kernel moment is complete next to the
+// centre (mirror ghosts at -r count r^2). docs/theory/sph.md, "Reduced dimensions".
+void AddGeometricTerms(const Particles& particles, AxisForm axis_form, const GeometryTerms& terms,
+                       FluidRates* rates) {
   const int k = GeometryExponent(particles.geometry);
-  if (k == 0) return;
+  // The ring and shell loop runs for every non-planar geometry (1D and 2D: the solver allows no
+  // other) and fills the terms.
+  if (k == 0 || terms.radial_gradient.size() < particles.n_owned) return;
+  const bool blend =
+      axis_form == AxisForm::kCompatible && particles.geometry == Geometry::kAxisymmetric;
   for (std::size_t i = 0; i < particles.n_owned; ++i) {
-    const double r = particles.x[i];
-    const double floor = 1e-9 * particles.smoothing_length[i];
-    const double divergence = k * particles.vx[i] / (r > floor ? r : floor);
-    rates->density_rate[i] -= particles.density[i] * divergence;
+    const double r = std::fabs(particles.x[i]);
+    const double h = particles.smoothing_length[i];
+    const double floor = 1e-9 * h;
+    const double exact = particles.vx[i] / (r > floor ? r : floor);
+    const double s = blend ? std::clamp(2.0 - r / h, 0.0, 1.0) : 0.0;
+    const double hoop = s * terms.radial_gradient[i] + (1.0 - s) * exact;
+    rates->density_rate[i] -= k * particles.density[i] * hoop;
+    rates->energy_rate[i] += (1.0 - s) * terms.conservative_energy_rate[i] -
+                             s * k * particles.pressure[i] * hoop / particles.density[i];
   }
 }
 
@@ -92,7 +114,8 @@ template <KernelType kType, int kDim, bool kHalf, bool kHeat, int kExtras, bool 
 void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
                     const ViscosityParameters& viscosity, double* __restrict ax,
                     double* __restrict ay, double* __restrict az, double* __restrict density_rate,
-                    double* __restrict energy_rate, double* __restrict max_mu) {
+                    double* __restrict energy_rate, double* __restrict max_mu,
+                    GeometryTerms* terms) {
   const FieldPointers p(particles);
   const double sigma = KernelNormalisation(kType, kDim);
   const double support2 = kKernelSupport * kKernelSupport;
@@ -141,6 +164,13 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   const double* __restrict inverse_weight = inverse_weights.data();
   double* __restrict correction_sum_x = correction_x.data();
   double* __restrict correction_sum_y = correction_y.data();
+  // The conservative energy terms and dv_r/dr (kWeighted; AddGeometricTerms).
+  if constexpr (kWeighted) {
+    terms->conservative_energy_rate.assign(particles.size(), 0.0);
+    terms->radial_gradient.assign(particles.size(), 0.0);
+  }
+  double* __restrict hoop_energy = kWeighted ? terms->conservative_energy_rate.data() : nullptr;
+  double* __restrict radial_gradient = kWeighted ? terms->radial_gradient.data() : nullptr;
   // One side of a pair (kernels' inputs of particle k).
   auto particle_at = [&](std::size_t k) {
     return PairParticle{mass[k],
@@ -160,12 +190,12 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i], hi = p.h[i];
     const double vxi = p.vx[i], vyi = p.vy[i], vzi = p.vz[i];
     double acc_x = 0.0, acc_y = 0.0, acc_z = 0.0, drho_i = 0.0, de_i = 0.0, mu_i = max_mu[i];
-    double correction_x_i = 0.0, correction_y_i = 0.0;
+    double correction_x_i = 0.0, correction_y_i = 0.0, hoop_energy_i = 0.0, radial_gradient_i = 0.0;
     const double weight_i = kWeighted ? weight[i] : 1.0;
     const double inverse_weight_i = kWeighted ? inverse_weight[i] : 1.0;
     const std::int64_t row_begin = offsets[i], row_end = offsets[i + 1];
 #pragma omp simd reduction(+ : acc_x, acc_y, acc_z, drho_i, de_i, correction_x_i, \
-                               correction_y_i) reduction(max : mu_i)
+                               correction_y_i, hoop_energy_i, radial_gradient_i) reduction(max : mu_i)
     for (std::int64_t k = row_begin; k < row_end; ++k) {
       const std::int32_t j = indices[k];
       const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
@@ -260,13 +290,17 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
         const double same = cross ? 0.0 : 1.0;  // a two-material pair returns its share above
         const double term_i = same * particle_j.mass * (weight_i * inverse_weight[j] - 1.0) *
                               (rates.pressure_j + half_viscous) * gradient_factor;
-        de_i += particle_j.mass * weight_i * interface_leftover;
+        hoop_energy_i += particle_j.mass * weight_i * interface_leftover;
         correction_x_i += term_i * dx;
         correction_y_i += term_i * dy;
+        // dv_r/dr: -sum_j V_j (v_r,i - v_r,j) dW/dr_i, and the j side (the same product).
+        const double radial_term = -dvx * dx * gradient_factor;
+        radial_gradient_i += particle_j.volume * radial_term;
         if constexpr (kHalf) {
           const double term_j = same * particle_i.mass * (weight[j] * inverse_weight_i - 1.0) *
                                 (rates.pressure_i + half_viscous) * gradient_factor;
-          energy_rate[j] += particle_i.mass * weight[j] * interface_leftover;
+          hoop_energy[j] += particle_i.mass * weight[j] * interface_leftover;
+          radial_gradient[j] += particle_i.volume * radial_term;
           correction_sum_x[j] -= term_j * dx;
           correction_sum_y[j] -= term_j * dy;
         }
@@ -290,6 +324,8 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
     if constexpr (kWeighted) {
       correction_sum_x[i] += correction_x_i;
       correction_sum_y[i] += correction_y_i;
+      hoop_energy[i] += hoop_energy_i;
+      radial_gradient[i] += radial_gradient_i;
     }
   }
   // The ring and shell forms' energy equation: the pair terms above use the area masses m, so
@@ -299,7 +335,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   // bulk. docs/theory/sph.md, "Reduced dimensions".
   if constexpr (kWeighted) {
     for (std::size_t i = 0; i < n_owned; ++i) {
-      energy_rate[i] -= p.vx[i] * correction_sum_x[i] + p.vy[i] * correction_sum_y[i];
+      hoop_energy[i] -= p.vx[i] * correction_sum_x[i] + p.vy[i] * correction_sum_y[i];
     }
   }
 }
@@ -309,58 +345,59 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
 template <KernelType kType, int kDim, bool kHalf, bool kHeat, bool kVolume, int kInterface>
 void FluidRatesLoopForExtras(const Particles& p, const NeighbourList& list,
                              const ViscosityParameters& viscosity, double* ax, double* ay,
-                             double* az, double* density_rate, double* energy_rate,
-                             double* max_mu) {
+                             double* az, double* density_rate, double* energy_rate, double* max_mu,
+                             GeometryTerms* terms) {
   if constexpr (kDim < 3) {
     if (p.geometry != Geometry::kPlanar) {
       FluidRatesLoop<kType, kDim, kHalf, kHeat, kRingsAndShells, kVolume, kInterface>(
-          p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+          p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
       return;
     }
   }
   if (viscosity.use_switch) {
     FluidRatesLoop<kType, kDim, kHalf, kHeat, kSwitchAlphas, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
   } else {
     FluidRatesLoop<kType, kDim, kHalf, kHeat, kNoExtras, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
   }
 }
 
 template <KernelType kType, bool kHalf, bool kHeat, bool kVolume, int kInterface>
 void FluidRatesLoopForDim(int dim, const Particles& p, const NeighbourList& list,
                           const ViscosityParameters& viscosity, double* ax, double* ay, double* az,
-                          double* density_rate, double* energy_rate, double* max_mu) {
+                          double* density_rate, double* energy_rate, double* max_mu,
+                          GeometryTerms* terms) {
   if (dim == 1)
     FluidRatesLoopForExtras<kType, 1, kHalf, kHeat, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
   if (dim == 2)
     FluidRatesLoopForExtras<kType, 2, kHalf, kHeat, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
   if (dim == 3)
     FluidRatesLoopForExtras<kType, 3, kHalf, kHeat, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
 }
 
 // An interface treatment has no artificial heat (the caller refuses the combination).
 template <KernelType kType, bool kVolume, int kInterface>
 void FluidRatesLoopForKernel(int dim, const Particles& p, const NeighbourList& list,
                              const ViscosityParameters& viscosity, double* ax, double* ay,
-                             double* az, double* density_rate, double* energy_rate,
-                             double* max_mu) {
+                             double* az, double* density_rate, double* energy_rate, double* max_mu,
+                             GeometryTerms* terms) {
   const bool heat = kInterface == kPlainPairs && viscosity.heat > 0.0;
   if (list.half && !heat)
     FluidRatesLoopForDim<kType, true, false, kVolume, kInterface>(
-        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
   if (list.half && heat)
     FluidRatesLoopForDim<kType, true, kInterface == kPlainPairs, kVolume, kInterface>(
-        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
   if (!list.half && !heat)
     FluidRatesLoopForDim<kType, false, false, kVolume, kInterface>(
-        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
   if (!list.half && heat)
     FluidRatesLoopForDim<kType, false, kInterface == kPlainPairs, kVolume, kInterface>(
-        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu);
+        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
 }
 
 // Summation density rho_i = m_i W(0, h_i) + sum_j m_j W(r_ij, hbar_ij) over the list, or with
@@ -412,17 +449,18 @@ void SummationDensityForDim(int dim, const Particles& p, const NeighbourList& li
 
 template <bool kVolume, int kInterface>
 void FluidRatesForForm(const Particles& particles, const NeighbourList& list, KernelType kernel,
-                       const ViscosityParameters& viscosity, FluidRates* rates) {
+                       const ViscosityParameters& viscosity, FluidRates* rates,
+                       GeometryTerms* terms) {
   if (kernel == KernelType::kCubicSpline) {
     FluidRatesLoopForKernel<KernelType::kCubicSpline, kVolume, kInterface>(
         particles.dim, particles, list, viscosity, rates->ax.data(), rates->ay.data(),
         rates->az.data(), rates->density_rate.data(), rates->energy_rate.data(),
-        rates->max_mu.data());
+        rates->max_mu.data(), terms);
   } else {
     FluidRatesLoopForKernel<KernelType::kWendlandC2, kVolume, kInterface>(
         particles.dim, particles, list, viscosity, rates->ax.data(), rates->ay.data(),
         rates->az.data(), rates->density_rate.data(), rates->energy_rate.data(),
-        rates->max_mu.data());
+        rates->max_mu.data(), terms);
   }
 }
 
@@ -441,22 +479,24 @@ void SummationDensityForForm(const Particles& particles, const NeighbourList& li
 }  // namespace
 
 void ComputeFluidRates(const Particles& particles, const NeighbourList& list, KernelType kernel,
-                       const ViscosityParameters& viscosity, FluidRates* rates, PairForm form) {
+                       const ViscosityParameters& viscosity, FluidRates* rates, PairForm form,
+                       AxisForm axis_form) {
   const std::size_t n = particles.size();
   for (auto* field : {&rates->ax, &rates->ay, &rates->az, &rates->density_rate, &rates->energy_rate,
                       &rates->max_mu}) {
     field->assign(n, 0.0);
   }
+  GeometryTerms terms;
   if (form == PairForm::kVolume) {
-    FluidRatesForForm<true, kPlainPairs>(particles, list, kernel, viscosity, rates);
+    FluidRatesForForm<true, kPlainPairs>(particles, list, kernel, viscosity, rates, &terms);
   } else if (form == PairForm::kInterfaceRiemann) {
-    FluidRatesForForm<false, kRiemannPairs>(particles, list, kernel, viscosity, rates);
+    FluidRatesForForm<false, kRiemannPairs>(particles, list, kernel, viscosity, rates, &terms);
   } else if (form == PairForm::kInterfaceVolume) {
-    FluidRatesForForm<false, kVolumePairs>(particles, list, kernel, viscosity, rates);
+    FluidRatesForForm<false, kVolumePairs>(particles, list, kernel, viscosity, rates, &terms);
   } else {
-    FluidRatesForForm<false, kPlainPairs>(particles, list, kernel, viscosity, rates);
+    FluidRatesForForm<false, kPlainPairs>(particles, list, kernel, viscosity, rates, &terms);
   }
-  AddGeometricSources(particles, rates);
+  AddGeometricTerms(particles, axis_form, terms, rates);
 }
 
 void AddOutsidePressure(const Particles& particles, const NeighbourList& list, KernelType kernel,

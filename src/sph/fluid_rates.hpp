@@ -43,6 +43,14 @@ enum class PairForm : int {
   kInterfaceVolume = 3
 };
 
+// The hoop terms of the axisymmetric and spherical forms within 2h of the axis (centre):
+// kCompatible takes the hoop rate v_r / r there partly from the kernel estimate of dv_r/dr and
+// gives the energy the same dilatation as the density (de = (p / rho^2) drho for the hoop part);
+// kConservative keeps the exact v_r / r and the energy correction that conserves the total energy
+// exactly, whose hoop work falls to (1 - 2F) of k p / (rho r) next to the axis (F: the kernel's
+// share beyond it). Beyond 2h both are the same. docs/theory/sph.md, "Reduced dimensions".
+enum class AxisForm : int { kCompatible = 0, kConservative = 1 };
+
 // Rates of every particle (owned and ghost; only owned entries are complete).
 struct FluidRates {
   std::vector<double> ax, ay, az, density_rate, energy_rate, max_mu;
@@ -51,7 +59,8 @@ struct FluidRates {
 // dv/dt (without body forces), de/dt, drho/dt and max |mu| of the owned particles.
 void ComputeFluidRates(const Particles& particles, const NeighbourList& list, KernelType kernel,
                        const ViscosityParameters& viscosity, FluidRates* rates,
-                       PairForm form = PairForm::kStandard);
+                       PairForm form = PairForm::kStandard,
+                       AxisForm axis_form = AxisForm::kCompatible);
 
 // The pressure p_o outside the open sides of the domain: the particles marked in `near_open`
 // (owned; the caller marks those near an open side) get the gauge form of their pressure force,

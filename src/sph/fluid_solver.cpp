@@ -51,7 +51,7 @@ const std::vector<std::string>& GhostRefreshFields(bool without_eos) {
 
 PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
   FluidOptions o;
-  PetscInt kernel = 0, density = 1, h_mode = 1, integrator = 0, interface = 0;
+  PetscInt kernel = 0, density = 1, h_mode = 1, integrator = 0, interface = 0, axis_form = 0;
   PetscReal gravity[3] = {0, 0, 0};
   PetscInt n_gravity = 3;
   PetscBool gravity_set = PETSC_FALSE;
@@ -72,6 +72,14 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
                               "water)",
                               nullptr, kInterfaceOptionNames, 3, kInterfaceOptionNames[interface],
                               &interface, nullptr));
+  PetscCall(PetscOptionsEList("-axis_form",
+                              "Axisymmetric form, within 2h of the axis: hoop rate blended into "
+                              "dv_r/dr and energy with the density's dilatation (compatible), or "
+                              "the exact v_r/r and the energy correction that conserves the total "
+                              "energy exactly (conservative); the spherical form is always "
+                              "conservative",
+                              nullptr, kAxisFormOptionNames, 2, kAxisFormOptionNames[axis_form],
+                              &axis_form, nullptr));
   PetscCall(PetscOptionsEList("-h_mode",
                               "Smoothing length: fixed in time, or h = eta (m/rho)^(1/d) each step",
                               nullptr, kHModeNames, 2, kHModeNames[h_mode], &h_mode, nullptr));
@@ -145,6 +153,7 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
   o.kernel = static_cast<KernelType>(kernel);
   o.density = static_cast<DensityMode>(density);
   o.interface = static_cast<InterfaceMode>(interface);
+  o.axis_form = static_cast<AxisForm>(axis_form);
   PetscCheck(o.interface == InterfaceMode::kNone || o.density != DensityMode::kNumber, comm,
              PETSC_ERR_USER_INPUT,
              "-sph_interface %s is not allowed with -sph_density number (use continuity or "
@@ -506,7 +515,7 @@ void FluidSolver::ComputeSummationDensity() {
 
 void FluidSolver::ComputeForces(Rates* rates) const {
   ComputeFluidRates(particles_, active_list_, options_.kernel, options_.viscosity, rates,
-                    PairFormOf());
+                    PairFormOf(), options_.axis_form);
   for (std::size_t i = 0; i < particles_.n_owned; ++i) {
     rates->ax[i] += options_.gravity[0];
     if (particles_.dim > 1) rates->ay[i] += options_.gravity[1];

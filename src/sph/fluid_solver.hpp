@@ -32,6 +32,9 @@ inline constexpr const char* kDensityOptionNames[] = {"continuity", "summation",
 // (fluid_rates.hpp, PairForm).
 enum class InterfaceMode : int { kNone = 0, kRiemann = 1, kVolume = 2 };
 inline constexpr const char* kInterfaceOptionNames[] = {"none", "riemann", "volume"};
+// The hoop terms next to the axis (centre) of the ring and shell forms (-sph_axis_form;
+// fluid_rates.hpp, AxisForm).
+inline constexpr const char* kAxisFormOptionNames[] = {"compatible", "conservative"};
 enum class Integrator : int { kKickDriftKick = 0, kPredictorCorrector = 1 };
 
 struct FluidOptions {
@@ -41,6 +44,8 @@ struct FluidOptions {
   // velocity with the standard or the volume-weighted pressure term (-sph_interface;
   // fluid_rates.hpp, PairForm).
   InterfaceMode interface = InterfaceMode::kNone;
+  // The axisymmetric and spherical forms' hoop terms within 2h of the axis (-sph_axis_form).
+  AxisForm axis_form = AxisForm::kCompatible;
   SmoothingLengthMode h_mode = SmoothingLengthMode::kDensity;
   Integrator integrator = Integrator::kKickDriftKick;
   double h_factor = 1.3;  // eta in h = eta (m / rho)^(1/d)

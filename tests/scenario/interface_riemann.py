@@ -12,9 +12,10 @@ with the volume-weighted pressure term; issue 3 item 3).
    (1.87, 1.26 measured), water shells above 700 kg/m^3 (906-964).
 2. The axis of the ring form, 1 kg TNT, axisymmetric, r0/6, gauges at 2, 3, 4, 6 r0 on the axis
    and on the equator (the exact solution is spherical, so they must agree): the rms difference
-   after the peak, in units of the peak, averaged over the four, falls from 0.025 to 0.014
+   after the peak, in units of the peak, averaged over the four, falls from 0.0163 to 0.0077
    (asserted: below 0.75 of the standard form's, and the 2 r0 one below 0.015); the volume
-   interface 0.013 (asserted: below 0.75 of the standard form's).
+   interface 0.0052 (asserted: below 0.75 of the standard form's). (With -sph_axis_form
+   conservative: 0.025, 0.014, 0.013.)
 3. The TNT-water contact in 1D (the 0.1 m slab detonated at a wall, dx = 0.5 mm, sampled every
    2.5 us from 17.5 to 45 us): the last products particle and the first water particle differ
    in pressure by a factor up to 3.85 with the standard terms, 1.005 and 1.006 with the two

@@ -2,8 +2,9 @@
 // lattices (mirror walls at the axis and the axial ends, open at the outer radius): a uniform
 // state at rest feels no force, also next to the axis and the centre, and a uniform radial
 // expansion v_r = a r has the divergence (1 + k) a of its geometry (k = 1 rings, k = 2 shells),
-// which only the geometric source term supplies. Particles within 2h of the open outer radius
-// (a free surface) are left out.
+// which only the geometric source term supplies (exactly, or next to the axis within the
+// lattice's kernel moment error with the compatible axis form). Particles within 2h of the open
+// outer radius (a free surface) are left out.
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
@@ -59,10 +60,11 @@ DomainSpec ClosedBox(Geometry geometry) {
 // The solver set up on the lattice (continuity density, h = 1.3 dx kept fixed): Setup
 // evaluates and stores the initial rates.
 void SetUpSolver(Geometry geometry, double rate, const materials::MaterialLibrary& materials,
-                 FluidSolver* solver) {
+                 FluidSolver* solver, AxisForm axis_form = AxisForm::kCompatible) {
   FluidOptions options;
   options.density = DensityMode::kContinuity;
   options.h_mode = SmoothingLengthMode::kFixed;
+  options.axis_form = axis_form;
   solver->SetOptions(PETSC_COMM_WORLD, options);
   ASSERT_EQ(solver->Setup(&materials, ClosedBox(geometry), RadialLattice(geometry, rate)), 0);
 }
@@ -88,44 +90,81 @@ TEST_P(GeometryForms, UniformStateAtRestFeelsNoForce) {
 }
 
 // The same lattice and velocities in the planar geometry have the same area masses, hence the
-// same plane pair sums: the ring or shell form must add exactly -k rho v_r / r to drho/dt, next
-// to the axis as well; the plane part is -rho a within the lattice's kernel moment error.
+// same plane pair sums: the ring or shell form must add -k rho H to drho/dt with the hoop rate
+// H = v_r / r = a. Exactly from 2h outwards and, with -sph_axis_form conservative, next to the
+// axis as well, and always in the spherical form; within 2h of the axis of the rings the
+// compatible form takes H partly from the kernel estimate of dv_r/dr (= a within the lattice's
+// kernel moment error). The plane part is -rho a within that error. The energy: the rings'
+// compatible form gives de/dt = (p / rho^2) drho/dt up to r = h (the energy follows the
+// density's dilatation; no viscosity in an expansion); the conservative form's hoop work falls
+// short there (the (1 - 2F) of docs/theory/sph.md, "Reduced dimensions"), but not next to the
+// centre of the shells.
 TEST_P(GeometryForms, RadialExpansionHasTheGeometricDivergence) {
   materials::MaterialLibrary materials;
   ASSERT_EQ(materials.SetFromOptions(PETSC_COMM_WORLD), 0);
   const double rate = 3.0;  // v_r = 3 r [1/s]
-  FluidSolver solver, plane;
-  SetUpSolver(GetParam(), rate, materials, &solver);
-  Particles lattice = RadialLattice(GetParam(), rate);
-  for (std::size_t i = 0; i < lattice.size(); ++i) {
-    lattice.mass[i] *= GeometryWeight(GetParam(), lattice.x[i], kSpacing);  // the area mass
+  for (const AxisForm axis_form : {AxisForm::kCompatible, AxisForm::kConservative}) {
+    SCOPED_TRACE(axis_form == AxisForm::kCompatible ? "compatible" : "conservative");
+    FluidSolver solver, plane;
+    SetUpSolver(GetParam(), rate, materials, &solver, axis_form);
+    Particles lattice = RadialLattice(GetParam(), rate);
+    for (std::size_t i = 0; i < lattice.size(); ++i) {
+      lattice.mass[i] *= GeometryWeight(GetParam(), lattice.x[i], kSpacing);  // the area mass
+    }
+    lattice.geometry = Geometry::kPlanar;
+    DomainSpec plane_box = ClosedBox(GetParam());
+    plane_box.geometry = Geometry::kPlanar;
+    FluidOptions options = solver.options();
+    plane.SetOptions(PETSC_COMM_WORLD, options);
+    ASSERT_EQ(plane.Setup(&materials, plane_box, std::move(lattice)), 0);
+    const Particles& p = solver.particles();
+    const Particles& q = plane.particles();
+    ASSERT_EQ(p.n_owned, q.n_owned);
+    const int k = GeometryExponent(GetParam());
+    const double h = 1.3 * kSpacing;
+    double worst = 0.0, worst_near_axis = 0.0, worst_plane = 0.0, worst_energy = 0.0;
+    int n_next_to_axis = 0, n_within_h = 0;
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      ASSERT_EQ(p.id[i], q.id[i]);
+      if (p.x[i] > kCellsR * kSpacing - 2.0 * h) continue;   // the free surface at the outer radius
+      const double expected = q.density_rate[i] - k * rate;  // rho = 1, v_r / r = rate
+      const double error = std::fabs(p.density_rate[i] / expected - 1.0);
+      worst_plane = std::max(worst_plane, std::fabs(q.density_rate[i] / -rate - 1.0));
+      if (p.x[i] < 2.0 * h) {
+        ++n_next_to_axis;
+        worst_near_axis = std::max(worst_near_axis, error);
+      } else {
+        worst = std::max(worst, error);
+      }
+      if (p.x[i] < h) {
+        ++n_within_h;
+        const double compatible = p.pressure[i] / (p.density[i] * p.density[i]) * p.density_rate[i];
+        worst_energy = std::max(worst_energy, std::fabs(p.energy_rate[i] / compatible - 1.0));
+      }
+    }
+    std::printf(
+        "VERIFY geometry %d axis_form %d expansion geometric_term_error %.3g near_axis %.3g "
+        "plane_moment_error %.3g energy_vs_density_within_h %.3g\n",
+        static_cast<int>(GetParam()), static_cast<int>(axis_form), worst, worst_near_axis,
+        worst_plane, worst_energy);
+    EXPECT_GT(n_next_to_axis, 0);
+    EXPECT_GT(n_within_h, 0);
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_LT(worst_plane, 0.03);
+    if (axis_form == AxisForm::kConservative || GetParam() == Geometry::kSpherical) {
+      // The exact hoop rate; the energy correction reaches the hoop work next to the centre of
+      // the shells (even weight) but not next to the axis of the rings.
+      EXPECT_LT(worst_near_axis, 1e-12);
+      if (GetParam() == Geometry::kSpherical) {
+        EXPECT_LT(worst_energy, 0.03);
+      } else {
+        EXPECT_GT(worst_energy, 0.1);
+      }
+    } else {
+      EXPECT_LT(worst_near_axis, 0.03);
+      EXPECT_LT(worst_energy, 1e-12);
+    }
   }
-  lattice.geometry = Geometry::kPlanar;
-  DomainSpec plane_box = ClosedBox(GetParam());
-  plane_box.geometry = Geometry::kPlanar;
-  FluidOptions options = solver.options();
-  plane.SetOptions(PETSC_COMM_WORLD, options);
-  ASSERT_EQ(plane.Setup(&materials, plane_box, std::move(lattice)), 0);
-  const Particles& p = solver.particles();
-  const Particles& q = plane.particles();
-  ASSERT_EQ(p.n_owned, q.n_owned);
-  const int k = GeometryExponent(GetParam());
-  const double h = 1.3 * kSpacing;
-  double worst = 0.0, worst_plane = 0.0;
-  int n_next_to_axis = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    ASSERT_EQ(p.id[i], q.id[i]);
-    if (p.x[i] > kCellsR * kSpacing - 2.0 * h) continue;   // the free surface at the outer radius
-    const double expected = q.density_rate[i] - k * rate;  // rho = 1, v_r / r = rate
-    worst = std::max(worst, std::fabs(p.density_rate[i] / expected - 1.0));
-    worst_plane = std::max(worst_plane, std::fabs(q.density_rate[i] / -rate - 1.0));
-    if (p.x[i] < 2.0 * h) ++n_next_to_axis;
-  }
-  std::printf("VERIFY geometry %d expansion geometric_term_error %.3g plane_moment_error %.3g\n",
-              static_cast<int>(GetParam()), worst, worst_plane);
-  EXPECT_GT(n_next_to_axis, 0);
-  EXPECT_LT(worst, 1e-12);
-  EXPECT_LT(worst_plane, 0.03);
 }
 
 // The weight is 1 / (c r^k) from h/4 outwards, so the lattice (first column at r = dx/2 with

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "sph/fluid_rates.hpp"
 #include "sph/neighbour_list.hpp"
@@ -79,31 +80,60 @@ TEST(MultiphaseForm, UnequalMassesConserveMomentumAndEnergy) {
 // The ring (axisymmetric) and shell (spherical) forms, whose pair sums use the area masses
 // m = M / (c r^k): the total energy sum_i M_i (v_i^2/2 + e_i) has a zero rate, for either form of
 // the pair terms, through the exact energy correction (docs/theory/sph.md, "Reduced
-// dimensions"). Without artificial heat: its conduction term is conservative in the planar
-// geometry only (m_i m_j-weighted, it exchanges energy between rings of different r).
+// dimensions"): everywhere with -sph_axis_form conservative and in the spherical form, and with
+// the rings' compatible form (the default) where no particle's kernel reaches the axis (r > 2h);
+// with particles within 2h of it that form's hoop terms are not exactly conservative (a
+// discretisation error). Without
+// artificial heat: its conduction term is conservative in the planar geometry only (m_i
+// m_j-weighted, it exchanges energy between rings of different r).
 TEST(MultiphaseForm, RingsAndShellsConserveEnergy) {
   for (const Geometry geometry : {Geometry::kAxisymmetric, Geometry::kSpherical}) {
     for (const PairForm form : {PairForm::kStandard, PairForm::kVolume}) {
-      const int dim = geometry == Geometry::kAxisymmetric ? 2 : 1;
-      Particles p = test_support::RandomGas(dim, 300, 300, 29 + dim,
-                                            [](double u) { return std::pow(10.0, 2.0 * u - 1.0); });
-      p.geometry = geometry;
-      for (std::size_t i = 0; i < p.size(); ++i) p.x[i] = 0.05 + 0.95 * p.x[i];  // r > 0
-      const ViscosityParameters viscosity{1.0, 2.0, 0.01, 0.0};
-      NeighbourList list;
-      BuildNeighbourList(p, 2.2, true, &list);
-      FluidRates rates;
-      ComputeFluidRates(p, list, KernelType::kCubicSpline, viscosity, &rates, form);
-      double power = 0.0, power_scale = 0.0;
-      for (std::size_t i = 0; i < p.n_owned; ++i) {
-        const double work =
-            p.mass[i] * (p.vx[i] * rates.ax[i] + p.vy[i] * rates.ay[i] + p.vz[i] * rates.az[i]);
-        power += work + p.mass[i] * rates.energy_rate[i];
-        power_scale = std::max(power_scale, std::fabs(work));
+      for (const AxisForm axis_form : {AxisForm::kConservative, AxisForm::kCompatible}) {
+        for (const bool off_axis : {false, true}) {
+          const int dim = geometry == Geometry::kAxisymmetric ? 2 : 1;
+          Particles p = test_support::RandomGas(
+              dim, 300, 300, 29 + dim, [](double u) { return std::pow(10.0, 2.0 * u - 1.0); });
+          p.geometry = geometry;
+          const double largest_h =
+              *std::max_element(p.smoothing_length.begin(), p.smoothing_length.end());
+          // r > 0; next to the axis: some particles within 2h of it.
+          const double inner = off_axis ? 2.0 * largest_h : 0.05 * largest_h;
+          std::size_t n_near_axis = 0;
+          for (std::size_t i = 0; i < p.size(); ++i) {
+            p.x[i] = inner + 0.95 * p.x[i];
+            n_near_axis += p.x[i] < 2.0 * p.smoothing_length[i] ? 1 : 0;
+          }
+          const ViscosityParameters viscosity{1.0, 2.0, 0.01, 0.0};
+          NeighbourList list;
+          BuildNeighbourList(p, 2.2, true, &list);
+          FluidRates rates;
+          ComputeFluidRates(p, list, KernelType::kCubicSpline, viscosity, &rates, form, axis_form);
+          double power = 0.0, power_scale = 0.0;
+          for (std::size_t i = 0; i < p.n_owned; ++i) {
+            const double work =
+                p.mass[i] * (p.vx[i] * rates.ax[i] + p.vy[i] * rates.ay[i] + p.vz[i] * rates.az[i]);
+            power += work + p.mass[i] * rates.energy_rate[i];
+            power_scale = std::max(power_scale, std::fabs(work));
+          }
+          ASSERT_GT(power_scale, 0.0);
+          const std::string where = "geometry " + std::to_string(static_cast<int>(geometry)) +
+                                    " form " + std::to_string(static_cast<int>(form)) +
+                                    " axis form " + std::to_string(static_cast<int>(axis_form)) +
+                                    (off_axis ? " off the axis" : " next to the axis");
+          if (off_axis) {
+            EXPECT_EQ(n_near_axis, 0u) << where;
+          } else {
+            ASSERT_GT(n_near_axis, 0u) << where;
+          }
+          if (axis_form == AxisForm::kCompatible && geometry == Geometry::kAxisymmetric &&
+              !off_axis) {
+            EXPECT_GT(std::fabs(power), 1e-6 * power_scale) << where;
+          } else {
+            EXPECT_NEAR(power, 0.0, 1e-12 * power_scale) << where;
+          }
+        }
       }
-      ASSERT_GT(power_scale, 0.0);
-      EXPECT_NEAR(power, 0.0, 1e-12 * power_scale)
-          << "geometry " << static_cast<int>(geometry) << " form " << static_cast<int>(form);
     }
   }
 }
@@ -133,7 +163,9 @@ TEST(Interface, TwoMaterialsConserveMomentumAndEnergy) {
         NeighbourList list;
         BuildNeighbourList(p, 2.2, true, &list);
         FluidRates rates, standard;
-        ComputeFluidRates(p, list, KernelType::kCubicSpline, viscosity, &rates, form);
+        // The conservative axis form: exact for every particle (see RingsAndShellsConserveEnergy).
+        ComputeFluidRates(p, list, KernelType::kCubicSpline, viscosity, &rates, form,
+                          AxisForm::kConservative);
         ComputeFluidRates(p, list, KernelType::kCubicSpline, viscosity, &standard);
         double momentum = 0.0, momentum_scale = 0.0, power = 0.0, power_scale = 0.0, change = 0.0;
         for (std::size_t i = 0; i < p.n_owned; ++i) {
