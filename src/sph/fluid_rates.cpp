@@ -169,7 +169,8 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
     terms->conservative_energy_rate.assign(particles.size(), 0.0);
     terms->radial_gradient.assign(particles.size(), 0.0);
   }
-  double* __restrict hoop_energy = kWeighted ? terms->conservative_energy_rate.data() : nullptr;
+  double* __restrict conservative_energy =
+      kWeighted ? terms->conservative_energy_rate.data() : nullptr;
   double* __restrict radial_gradient = kWeighted ? terms->radial_gradient.data() : nullptr;
   // One side of a pair (kernels' inputs of particle k).
   auto particle_at = [&](std::size_t k) {
@@ -190,12 +191,13 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i], hi = p.h[i];
     const double vxi = p.vx[i], vyi = p.vy[i], vzi = p.vz[i];
     double acc_x = 0.0, acc_y = 0.0, acc_z = 0.0, drho_i = 0.0, de_i = 0.0, mu_i = max_mu[i];
-    double correction_x_i = 0.0, correction_y_i = 0.0, hoop_energy_i = 0.0, radial_gradient_i = 0.0;
+    double correction_x_i = 0.0, correction_y_i = 0.0, conservative_energy_i = 0.0,
+           radial_gradient_i = 0.0;
     const double weight_i = kWeighted ? weight[i] : 1.0;
     const double inverse_weight_i = kWeighted ? inverse_weight[i] : 1.0;
     const std::int64_t row_begin = offsets[i], row_end = offsets[i + 1];
 #pragma omp simd reduction(+ : acc_x, acc_y, acc_z, drho_i, de_i, correction_x_i, \
-                               correction_y_i, hoop_energy_i, radial_gradient_i) reduction(max : mu_i)
+                               correction_y_i, conservative_energy_i, radial_gradient_i) reduction(max : mu_i)
     for (std::int64_t k = row_begin; k < row_end; ++k) {
       const std::int32_t j = indices[k];
       const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
@@ -290,7 +292,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
         const double same = cross ? 0.0 : 1.0;  // a two-material pair returns its share above
         const double term_i = same * particle_j.mass * (weight_i * inverse_weight[j] - 1.0) *
                               (rates.pressure_j + half_viscous) * gradient_factor;
-        hoop_energy_i += particle_j.mass * weight_i * interface_leftover;
+        conservative_energy_i += particle_j.mass * weight_i * interface_leftover;
         correction_x_i += term_i * dx;
         correction_y_i += term_i * dy;
         // dv_r/dr: -sum_j V_j (v_r,i - v_r,j) dW/dr_i, and the j side (the same product).
@@ -299,7 +301,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
         if constexpr (kHalf) {
           const double term_j = same * particle_i.mass * (weight[j] * inverse_weight_i - 1.0) *
                                 (rates.pressure_i + half_viscous) * gradient_factor;
-          hoop_energy[j] += particle_i.mass * weight[j] * interface_leftover;
+          conservative_energy[j] += particle_i.mass * weight[j] * interface_leftover;
           radial_gradient[j] += particle_i.volume * radial_term;
           correction_sum_x[j] -= term_j * dx;
           correction_sum_y[j] -= term_j * dy;
@@ -324,7 +326,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
     if constexpr (kWeighted) {
       correction_sum_x[i] += correction_x_i;
       correction_sum_y[i] += correction_y_i;
-      hoop_energy[i] += hoop_energy_i;
+      conservative_energy[i] += conservative_energy_i;
       radial_gradient[i] += radial_gradient_i;
     }
   }
@@ -332,10 +334,11 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   // they exchange sum_ij (M_j m_i - M_i m_j) (p_j/rho_j^2 + Pi_ij/2) v_i . grad_i W_ij of energy
   // between kinetic and internal that no pair returns (M = m / w, the whole masses); de_i/dt =
   // -v_i . G_i returns it exactly, and is -k p v_r / (rho r) (the divergence's hoop part) in the
-  // bulk. docs/theory/sph.md, "Reduced dimensions".
+  // bulk; stored with the two-material pairs' shares for AddGeometricTerms, which applies it
+  // (fully, or blended next to the axis). docs/theory/sph.md, "Reduced dimensions".
   if constexpr (kWeighted) {
     for (std::size_t i = 0; i < n_owned; ++i) {
-      hoop_energy[i] -= p.vx[i] * correction_sum_x[i] + p.vy[i] * correction_sum_y[i];
+      conservative_energy[i] -= p.vx[i] * correction_sum_x[i] + p.vy[i] * correction_sum_y[i];
     }
   }
 }
