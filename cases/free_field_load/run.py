@@ -7,8 +7,10 @@ P_m = K (W^(1/3)/R)^alpha and theta/W^(1/3) = K_theta (W^(1/3)/R)^beta by least 
 1.5-6 and within 6-12 charge radii. Then a near-field convergence study of the 2D form in a
 quarter domain (r, z from 0 to 10 r0, a symmetry plane at z = 0; gauges 1.5 to 8 r0; Riemann
 products-water pairs) at 24 to 64 particles per radius: P_m and theta at each level, their
-errors against an independent reference, the near law of the finest level. Writes fit.json and
-calls plot.py.
+errors against an independent reference (the 1D Lagrangian code at r0/640, whose gauge histories
+are computed once into the output directory), the rms difference of each gauge's history from
+the reference's after the peak, the near law of the finest level. Writes fit.json and calls
+plot.py.
 
 Usage: /usr/bin/python3 cases/free_field_load/run.py [--undex PATH] [--out DIR] [--quick]
        [--near-levels 24,32,48,64] [--ranks N]
@@ -72,6 +74,56 @@ EXTRA_SETTINGS = []  # --interface riemann adds -sph_interface riemann
 # 10-20% of it (docs/cases/free_field_load.md, "Near-field convergence").
 NEAR_SETTINGS = ["-sph_interface", "riemann"]
 P_COLE, ALPHA_COLE, THETA_COLE, BETA_COLE = 52.4, 1.13, 0.084, -0.23  # MPa, -, ms, -
+
+
+# The reference's pressure histories at the gauges: the 1D Lagrangian code with the same
+# equations at r0/640 (46 s; bench/verification/lagrange_sphere.py), written once into the output
+# directory. The near-field study compares each gauge's history with it after the peak.
+REFERENCE_HISTORY_ARGS = ["--mass", "1", "--cells-per-r0", "640", "--gauges", "1.5", "2", "3", "4",
+                          "5", "6", "8", "10", "12", "--water-radius", "14", "--end-time", "5e-4"]
+HISTORY_DELAY = 5e-6  # s after the reference's peak where the comparison starts
+
+
+def reference_histories(out):
+    """{R/r0: (times [s], pressure [Pa])} of the reference, from out/reference_history.csv
+    (computed first when missing)."""
+    path = os.path.join(out, "reference_history.csv")
+    if not os.path.exists(path):
+        print("run the reference histories (1D Lagrangian code, r0/640)", flush=True)
+        command = [sys.executable, os.path.join(REPO, "bench", "verification",
+                                                "lagrange_sphere.py")] + REFERENCE_HISTORY_ARGS
+        with open(os.path.join(out, "reference_history.log"), "w") as log:
+            status = subprocess.call(command + ["--out", path + ".tmp"], stdout=log,
+                                     stderr=subprocess.STDOUT)
+        if status != 0:
+            sys.exit(f"run.py: the reference history failed (exit {status}); see "
+                     f"{out}/reference_history.log")
+        os.replace(path + ".tmp", path)
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    table = np.loadtxt(path, delimiter=",", skiprows=1)
+    histories = {}
+    for column, name in enumerate(header[1:], 1):
+        radii = float(name[len("p_"):-len("r0_Pa")])
+        histories[radii] = (table[:, 0], table[:, column])
+    return histories
+
+
+def history_errors(directory, gauges, reference, end_time):
+    """Per gauge: the rms difference between its pressure history and the reference's from
+    HISTORY_DELAY after the reference's peak to end_time, over the reference's peak overpressure."""
+    data = np.genfromtxt(os.path.join(directory, "probes.csv"), delimiter=",", names=True)
+    times = data["time"]
+    errors = []
+    for k, (_, radii) in enumerate(gauges):
+        reference_times, reference_pressure = reference[radii]
+        expected = np.interp(times, reference_times, reference_pressure)
+        peak = int(np.argmax(expected))
+        window = (times > times[peak] + HISTORY_DELAY) & (times <= end_time)
+        difference = data[f"p_{k}"][window] - expected[window]
+        errors.append(float(np.sqrt(np.mean(difference ** 2)) /
+                            (expected[peak] - reference_pressure[0])))
+    return errors
 
 
 def charge_radius(mass):
@@ -281,10 +333,11 @@ def fit_run(result, directions=("equator", "axis"), far=FAR):
     return fits
 
 
-def near_study(results):
+def near_study(results, history_errors_by_level):
     """The near-field convergence study: at every gauge, P_m and theta at each level, the change
-    between the two finest levels, and the finest level's errors against the reference; the near
-    law fitted to the finest level and to the reference's peaks."""
+    between the two finest levels, the finest level's errors against the reference, and each
+    level's history error against the reference's (history_errors_by_level[level][gauge]); the
+    near law fitted to the finest level and to the reference's peaks."""
     rows = []
     for k, gauge in enumerate(results[-1]["gauges"]):
         peaks = [r["gauges"][k]["peak_overpressure_mpa"] for r in results]
@@ -300,6 +353,7 @@ def near_study(results):
             "reference_mpa": reference, "reference_decay_time_ms": reference_theta,
             "finest_error": peaks[-1] / reference - 1.0,
             "finest_decay_time_error": thetas[-1] / reference_theta - 1.0,
+            "history_errors": [errors[k] for errors in history_errors_by_level],
         })
     finest = results[-1]
     # The reference has one value per radius: its fit takes each radius once.
@@ -402,7 +456,10 @@ def main():
     if finest_spherical:
         report["fit_spherical_finest"] = fit_run(finest_spherical, ("equator",))
     if len(near_results) >= 2:
-        report["near_field"] = near_study(near_results)
+        reference = reference_histories(out)
+        errors = [history_errors(os.path.join(out, spec["name"]), spec["gauges"], reference,
+                                 NEAR_END_TIME) for spec in near_specs]
+        report["near_field"] = near_study(near_results, errors)
     with open(os.path.join(out, "fit.json"), "w") as f:
         json.dump(report, f, indent=1)
     for label in ("near", "far"):
@@ -421,7 +478,8 @@ def main():
             print(f"  {row['direction']:7s} {row['charge_radii']:4g} r0: P_m "
                   f"{row['peaks_mpa'][-1]:8.1f} MPa, {100 * row['finest_error']:+.1f}% of the "
                   f"reference ({100 * row['finest_change']:+.1f}% from the next coarser level); "
-                  f"theta {100 * row['finest_decay_time_error']:+.1f}%", flush=True)
+                  f"theta {100 * row['finest_decay_time_error']:+.1f}%; history rms after "
+                  f"the peak {row['history_errors'][-1]:.3f} of P_m", flush=True)
     print(f"wrote {os.path.join(out, 'fit.json')}", flush=True)
     to_docs = not options.quick and options.interface == "none"
     subprocess.check_call([sys.executable, os.path.join(HERE, "plot.py"), out] +
