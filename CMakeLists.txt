@@ -20,8 +20,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 
 # -fopenmp-simd: `#pragma omp simd` in the SPH pair loops; -fno-math-errno: sqrt without an errno
-# branch, so those loops have no control flow and vectorise (values unchanged).
-add_compile_options(-Wall -Wextra -fopenmp-simd -fno-math-errno)
+# branch, and -fno-trapping-math: arithmetic may be computed ahead of the selection that uses it
+# (nothing here relies on floating-point traps), so those loops have no control flow and
+# vectorise also on targets without masked arithmetic (AVX2); values unchanged.
+add_compile_options(-Wall -Wextra -fopenmp-simd -fno-math-errno -fno-trapping-math)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3 -march=native)
 endif()

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sph/row_staging.hpp"
+
 namespace undex::sph {
 namespace {
 
@@ -56,6 +58,22 @@ void AddGeometricTerms(const Particles& particles, AxisForm axis_form, const Geo
                              s * k * particles.pressure[i] * hoop / particles.density[i];
   }
 }
+
+// Whether the target has SIMD gathers and scatters worth using (AVX-512). With them, a pair loop
+// gathers particle j's inputs lane by lane and adds a half-list pair's j-side terms to j in the
+// SIMD loop itself (gather, add, scatter; the neighbours of one row are distinct, so lanes cannot
+// collide). Without them (AVX2 and older: GCC emulates a gather lane by lane and cannot
+// vectorise a loop that stores through an index at all), a row's j inputs are staged in
+// contiguous buffers first (row_staging.hpp), and the SIMD loop writes the j-side terms to
+// contiguous buffers that are added to per-particle records afterwards, four neighbours at a
+// time. Either way every pair term comes from the same arithmetic on the same values and each j
+// receives the row's terms in row order (on AMD Zen 3 this path is about 1.2 times as fast as
+// emulated gathers with scalar adds; docs/performance.md).
+#if defined(__AVX512F__)
+constexpr bool kSimdGatherScatter = true;
+#else
+constexpr bool kSimdGatherScatter = false;
+#endif
 
 double InversePower(double inverse_h, int power) {
   double result = 1.0;
@@ -185,46 +203,117 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
                         kVolume ? inverse_mass[k] : 0.0};
   };
   const std::int32_t* __restrict material = particles.material.data();
+  // Without SIMD gathers and scatters: the records of the inputs every loop reads of particle
+  // j (position, h, velocity, pair mass, density, sound speed, pressure term, volume), a row's
+  // staged copy of them, and the j-side terms of a row (acceleration, density and energy rates,
+  // mu, and with rings or shells the four geometric sums).
+  constexpr bool kStage = !kSimdGatherScatter;
+  constexpr bool kDefer = kHalf && !kSimdGatherScatter;
+  PackedRecords<3> records(kStage ? particles.size() : 0);
+  if constexpr (kStage) {
+    for (std::size_t k = 0; k < particles.size(); ++k) {
+      double* record = records.record(k);
+      const double fields[12] = {p.x[k],       p.y[k],           p.z[k],           p.h[k],
+                                 p.vx[k],      p.vy[k],          p.vz[k],          mass[k],
+                                 p.density[k], p.sound_speed[k], pressure_term[k], volume[k]};
+      std::copy(fields, fields + 12, record);
+    }
+  }
+  RowBuffers staging(list.offsets, kStage ? 12 : 0);
+  double* staged_rows[12];
+  for (int field = 0; field < 12; ++field) staged_rows[field] = staging.field(kStage ? field : 0);
+  const double* __restrict staged_x = staged_rows[0];
+  const double* __restrict staged_y = staged_rows[1];
+  const double* __restrict staged_z = staged_rows[2];
+  const double* __restrict staged_h = staged_rows[3];
+  const double* __restrict staged_vx = staged_rows[4];
+  const double* __restrict staged_vy = staged_rows[5];
+  const double* __restrict staged_vz = staged_rows[6];
+  const double* __restrict staged_mass = staged_rows[7];
+  const double* __restrict staged_density = staged_rows[8];
+  const double* __restrict staged_sound_speed = staged_rows[9];
+  const double* __restrict staged_pressure_term = staged_rows[10];
+  const double* __restrict staged_volume = staged_rows[11];
+  // The half list's sums then go to per-particle records (acceleration, density rate | energy
+  // rate, mu, and with rings or shells the conservative energy and dv_r/dr | the correction
+  // sums G), copied to the arrays at the end: a row's j-side terms are added record by record
+  // (AddRowToRecords), in the same order as the scatters would add them.
+  constexpr int kAccumulatorGroups = kWeighted ? 3 : 2;
+  constexpr int kMuField = 5;
+  PackedRecords<kAccumulatorGroups> accumulators(kDefer ? particles.size() : 0);
+  RowBuffers buffers(list.offsets, kDefer ? 4 * kAccumulatorGroups : 0);
+  double* deferred_rows[4 * kAccumulatorGroups];
+  for (int field = 0; field < 4 * kAccumulatorGroups; ++field) {
+    deferred_rows[field] = buffers.field(kDefer ? field : 0);
+  }
+  double* __restrict deferred_ax = deferred_rows[0];
+  double* __restrict deferred_ay = deferred_rows[1];
+  double* __restrict deferred_az = deferred_rows[2];
+  double* __restrict deferred_density = deferred_rows[3];
+  double* __restrict deferred_energy = deferred_rows[4];
+  double* __restrict deferred_mu = deferred_rows[kMuField];
+  double* __restrict deferred_conservative = deferred_rows[kWeighted ? 6 : 0];
+  double* __restrict deferred_radial = deferred_rows[kWeighted ? 7 : 0];
+  double* __restrict deferred_correction_x = deferred_rows[kWeighted ? 8 : 0];
+  double* __restrict deferred_correction_y = deferred_rows[kWeighted ? 9 : 0];
   for (std::size_t i = 0; i < n_owned; ++i) {
     const PairParticle particle_i = particle_at(i);
     const std::int32_t material_i = material[i];
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i], hi = p.h[i];
     const double vxi = p.vx[i], vyi = p.vy[i], vzi = p.vz[i];
-    double acc_x = 0.0, acc_y = 0.0, acc_z = 0.0, drho_i = 0.0, de_i = 0.0, mu_i = max_mu[i];
+    double* __restrict accumulator_i = kDefer ? accumulators.record(i) : nullptr;
+    double acc_x = 0.0, acc_y = 0.0, acc_z = 0.0, drho_i = 0.0, de_i = 0.0;
+    double mu_i = kDefer ? accumulator_i[kMuField] : max_mu[i];
     double correction_x_i = 0.0, correction_y_i = 0.0, conservative_energy_i = 0.0,
            radial_gradient_i = 0.0;
     const double weight_i = kWeighted ? weight[i] : 1.0;
     const double inverse_weight_i = kWeighted ? inverse_weight[i] : 1.0;
     const std::int64_t row_begin = offsets[i], row_end = offsets[i + 1];
+    if constexpr (kStage) StageRow(records, indices + row_begin, row_end - row_begin, staged_rows);
 #pragma omp simd reduction(+ : acc_x, acc_y, acc_z, drho_i, de_i, correction_x_i, \
                                correction_y_i, conservative_energy_i, radial_gradient_i) reduction(max : mu_i)
     for (std::int64_t k = row_begin; k < row_end; ++k) {
       const std::int32_t j = indices[k];
-      const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+      const std::int64_t slot = k - row_begin;  // the position in the row's buffers
+      const double dx = xi - (kStage ? staged_x[slot] : p.x[j]);
+      const double dy = yi - (kStage ? staged_y[slot] : p.y[j]);
+      const double dz = zi - (kStage ? staged_z[slot] : p.z[j]);
       const double r2 = dx * dx + dy * dy + dz * dz;
-      const double hbar = 0.5 * (hi + p.h[j]);
+      const double hbar = 0.5 * (hi + (kStage ? staged_h[slot] : p.h[j]));
       // Coincident particles exert no force on each other (x_ij = 0).
       // Everything is computed for every lane and selected afterwards (no operation depends on a
       // condition), which is what lets the compiler vectorise the loop.
-      const bool inside = (r2 < support2 * hbar * hbar) & (r2 > 0.0);
+      const double hbar2 = hbar * hbar;
+      const bool inside = (r2 < support2 * hbar2) & (r2 > 0.0);
       // One division per pair: 1/(hbar r D) gives inverse = 1/(hbar r), hence 1/hbar and 1/q,
       // and 1/D of the viscosity (D = ViscosityDenominator > 0; r = hbar stands in for a
       // coincident pair, whose result is masked).
-      const double r = std::sqrt(inside ? r2 : hbar * hbar);
-      const double rho_bar = 0.5 * (particle_i.density + p.density[j]);
+      // (Both operands of a selection are computed before it: an operation under a condition
+      // could trap and would keep the loop scalar where the target has no masked arithmetic.)
+      const double r = std::sqrt(inside ? r2 : hbar2);
+      const PairParticle particle_j{kStage ? staged_mass[slot] : mass[j],
+                                    kStage ? staged_density[slot] : p.density[j],
+                                    p.pressure[j],
+                                    kStage ? staged_sound_speed[slot] : p.sound_speed[j],
+                                    p.energy[j],
+                                    kStage ? staged_pressure_term[slot] : pressure_term[j],
+                                    kStage ? staged_volume[slot] : volume[j],
+                                    kExtended ? alpha[j] : 0.0,
+                                    kVolume ? inverse_mass[j] : 0.0};
+      const double rho_bar = 0.5 * (particle_i.density + particle_j.density);
       const double denominator = ViscosityDenominator(r2, hbar, rho_bar, viscosity);
       const double inverse_all = 1.0 / (hbar * r * denominator);
       const double inverse = denominator * inverse_all;
       const double inverse_denominator = hbar * r * inverse_all;
       const double inverse_h = r * inverse;
       const double q = r * inverse_h;
-      const double kernel_factor =
-          sigma * InversePower(inverse_h, kDim + 2) *
-          KernelShapeDerivativeOverQ<kType>(q, hbar * hbar * inverse, kDim);
+      const double kernel_factor = sigma * InversePower(inverse_h, kDim + 2) *
+                                   KernelShapeDerivativeOverQ<kType>(q, hbar2 * inverse, kDim);
       const double gradient_factor = inside ? kernel_factor : 0.0;
-      const double dvx = vxi - p.vx[j], dvy = vyi - p.vy[j], dvz = vzi - p.vz[j];
+      const double dvx = vxi - (kStage ? staged_vx[slot] : p.vx[j]);
+      const double dvy = vyi - (kStage ? staged_vy[slot] : p.vy[j]);
+      const double dvz = vzi - (kStage ? staged_vz[slot] : p.vz[j]);
       const double v_dot_x = dvx * dx + dvy * dy + dvz * dz;
-      const PairParticle particle_j = particle_at(j);
       PairRates rates = FluidPairRatesOf<kHeat, kExtended, kVolume>(particle_i, particle_j, r2,
                                                                     v_dot_x, hbar, gradient_factor,
                                                                     inverse_denominator, viscosity);
@@ -301,33 +390,86 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
         if constexpr (kHalf) {
           const double term_j = same * particle_i.mass * (weight[j] * inverse_weight_i - 1.0) *
                                 (rates.pressure_i + half_viscous) * gradient_factor;
-          conservative_energy[j] += particle_i.mass * weight[j] * interface_leftover;
-          radial_gradient[j] += particle_i.volume * radial_term;
-          correction_sum_x[j] -= term_j * dx;
-          correction_sum_y[j] -= term_j * dy;
+          const double conservative_j = particle_i.mass * weight[j] * interface_leftover;
+          const double radial_j = particle_i.volume * radial_term;
+          if constexpr (kDefer) {
+            deferred_conservative[slot] = conservative_j;
+            deferred_radial[slot] = radial_j;
+            deferred_correction_x[slot] = -(term_j * dx);  // (a - b is a + (-b) exactly)
+            deferred_correction_y[slot] = -(term_j * dy);
+          } else {
+            conservative_energy[j] += conservative_j;
+            radial_gradient[j] += radial_j;
+            correction_sum_x[j] -= term_j * dx;
+            correction_sum_y[j] -= term_j * dy;
+          }
         }
       }
       if constexpr (kHalf) {
         const double force_j = particle_i.mass * rates.force_factor * gradient_factor;
-        ax[j] += force_j * dx;
-        ay[j] += force_j * dy;
-        az[j] += force_j * dz;
-        density_rate[j] += rates.density_rate_j;
-        energy_rate[j] += rates.energy_rate_j;
-        max_mu[j] = mu > max_mu[j] ? mu : max_mu[j];
+        if constexpr (kDefer) {
+          deferred_ax[slot] = force_j * dx;
+          deferred_ay[slot] = force_j * dy;
+          deferred_az[slot] = force_j * dz;
+          deferred_density[slot] = rates.density_rate_j;
+          deferred_energy[slot] = rates.energy_rate_j;
+          deferred_mu[slot] = mu;
+        } else {
+          ax[j] += force_j * dx;
+          ay[j] += force_j * dy;
+          az[j] += force_j * dz;
+          density_rate[j] += rates.density_rate_j;
+          energy_rate[j] += rates.energy_rate_j;
+          max_mu[j] = mu > max_mu[j] ? mu : max_mu[j];
+        }
       }
     }
-    ax[i] += acc_x;
-    ay[i] += acc_y;
-    az[i] += acc_z;
-    density_rate[i] += drho_i;
-    energy_rate[i] += de_i;
-    max_mu[i] = mu_i;
-    if constexpr (kWeighted) {
-      correction_sum_x[i] += correction_x_i;
-      correction_sum_y[i] += correction_y_i;
-      conservative_energy[i] += conservative_energy_i;
-      radial_gradient[i] += radial_gradient_i;
+    if constexpr (kDefer) {
+      AddRowToRecords(indices + row_begin, row_end - row_begin, deferred_rows, kMuField,
+                      &accumulators);
+      accumulator_i[0] += acc_x;
+      accumulator_i[1] += acc_y;
+      accumulator_i[2] += acc_z;
+      accumulator_i[3] += drho_i;
+      accumulator_i[4] += de_i;
+      accumulator_i[kMuField] = mu_i;
+      if constexpr (kWeighted) {
+        accumulator_i[6] += conservative_energy_i;
+        accumulator_i[7] += radial_gradient_i;
+        accumulator_i[8] += correction_x_i;
+        accumulator_i[9] += correction_y_i;
+      }
+    } else {
+      ax[i] += acc_x;
+      ay[i] += acc_y;
+      az[i] += acc_z;
+      density_rate[i] += drho_i;
+      energy_rate[i] += de_i;
+      max_mu[i] = mu_i;
+      if constexpr (kWeighted) {
+        correction_sum_x[i] += correction_x_i;
+        correction_sum_y[i] += correction_y_i;
+        conservative_energy[i] += conservative_energy_i;
+        radial_gradient[i] += radial_gradient_i;
+      }
+    }
+  }
+  if constexpr (kDefer) {
+    // The arrays are zero on entry (ComputeFluidRates, above), so the records' sums are theirs.
+    for (std::size_t k = 0; k < particles.size(); ++k) {
+      const double* record = accumulators.record(k);
+      ax[k] += record[0];
+      ay[k] += record[1];
+      az[k] += record[2];
+      density_rate[k] += record[3];
+      energy_rate[k] += record[4];
+      max_mu[k] = record[kMuField] > max_mu[k] ? record[kMuField] : max_mu[k];
+      if constexpr (kWeighted) {
+        conservative_energy[k] += record[6];
+        radial_gradient[k] += record[7];
+        correction_sum_x[k] += record[8];
+        correction_sum_y[k] += record[9];
+      }
     }
   }
   // The ring and shell forms' energy equation: the pair terms above use the area masses m, so
@@ -416,6 +558,9 @@ void SummationDensityLoop(const Particles& particles, const NeighbourList& list,
   const std::int32_t* __restrict indices = list.indices.data();
   std::vector<double> area_masses;
   const double* __restrict mass = PairMasses(particles, &area_masses);
+  constexpr bool kDefer = kHalf && !kSimdGatherScatter;  // as in FluidRatesLoop
+  RowBuffers buffers(list.offsets, kDefer ? 1 : 0);
+  double* __restrict deferred_density = buffers.field(0);
   for (std::size_t i = 0; i < n_owned; ++i) {
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i], hi = p.h[i], mi = mass[i];
     double rho_i = mi * sigma * InversePower(1.0 / hi, kDim) * KernelShape<kType>(0.0, kDim);
@@ -430,7 +575,16 @@ void SummationDensityLoop(const Particles& particles, const NeighbourList& list,
       const double w = sigma * InversePower(inverse_h, kDim) *
                        KernelShape<kType>(std::sqrt(r2) * inverse_h, kDim);
       rho_i += (kVolume ? mi : mass[j]) * w;
-      if constexpr (kHalf) density[j] += (kVolume ? mass[j] : mi) * w;
+      if constexpr (kDefer) {
+        deferred_density[k - row_begin] = (kVolume ? mass[j] : mi) * w;
+      } else if constexpr (kHalf) {
+        density[j] += (kVolume ? mass[j] : mi) * w;
+      }
+    }
+    if constexpr (kDefer) {
+      for (std::int64_t k = row_begin; k < row_end; ++k) {
+        density[indices[k]] += deferred_density[k - row_begin];
+      }
     }
     density[i] += rho_i;
   }

@@ -1,0 +1,144 @@
+// Staging of a neighbour row's particle data for the SIMD pair loops on targets without gather
+// instructions worth using (AVX2 and older; on AMD Zen GCC emulates each gathered lane with a
+// scalar load and an insert): the loop's per-neighbour inputs are packed per particle in groups
+// of four doubles, and a row's neighbours are copied group by group into contiguous per-field
+// buffers by 4 x 4 in-register transposes, which the pair loop then reads with plain vector
+// loads. The values are copied, never changed, so the loop's results do not depend on the path.
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
+namespace undex::sph {
+
+// Per-particle records of kGroups x 4 doubles, 32-byte aligned (one group per vector load).
+template <int kGroups>
+class PackedRecords {
+ public:
+  static constexpr int kFields = 4 * kGroups;
+  explicit PackedRecords(std::size_t n) : storage_(n * kFields + 4, 0.0) {
+    const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
+    const std::size_t skip = ((32 - address % 32) % 32) / sizeof(double);
+    records_ = storage_.data() + skip;
+  }
+  double* record(std::size_t particle) { return records_ + particle * kFields; }
+  const double* record(std::size_t particle) const { return records_ + particle * kFields; }
+
+ private:
+  std::vector<double> storage_;
+  double* records_ = nullptr;
+};
+
+// Copies field f of the records of indices[0, n) to rows[f][0, n) for every field f.
+template <int kGroups>
+inline void StageRow(const PackedRecords<kGroups>& records, const std::int32_t* indices,
+                     std::int64_t n, double* const* rows) {
+  constexpr int kFields = PackedRecords<kGroups>::kFields;
+  std::int64_t k = 0;
+#if defined(__AVX__)
+  for (; k + 4 <= n; k += 4) {
+    const double* r0 = records.record(static_cast<std::size_t>(indices[k]));
+    const double* r1 = records.record(static_cast<std::size_t>(indices[k + 1]));
+    const double* r2 = records.record(static_cast<std::size_t>(indices[k + 2]));
+    const double* r3 = records.record(static_cast<std::size_t>(indices[k + 3]));
+    for (int group = 0; group < kGroups; ++group) {
+      const int offset = 4 * group;
+      const __m256d a = _mm256_load_pd(r0 + offset), b = _mm256_load_pd(r1 + offset);
+      const __m256d c = _mm256_load_pd(r2 + offset), d = _mm256_load_pd(r3 + offset);
+      const __m256d ab_even = _mm256_unpacklo_pd(a, b), ab_odd = _mm256_unpackhi_pd(a, b);
+      const __m256d cd_even = _mm256_unpacklo_pd(c, d), cd_odd = _mm256_unpackhi_pd(c, d);
+      _mm256_storeu_pd(rows[offset] + k, _mm256_permute2f128_pd(ab_even, cd_even, 0x20));
+      _mm256_storeu_pd(rows[offset + 1] + k, _mm256_permute2f128_pd(ab_odd, cd_odd, 0x20));
+      _mm256_storeu_pd(rows[offset + 2] + k, _mm256_permute2f128_pd(ab_even, cd_even, 0x31));
+      _mm256_storeu_pd(rows[offset + 3] + k, _mm256_permute2f128_pd(ab_odd, cd_odd, 0x31));
+    }
+  }
+#endif
+  for (; k < n; ++k) {
+    const double* record = records.record(static_cast<std::size_t>(indices[k]));
+    for (int field = 0; field < kFields; ++field) rows[field][k] = record[field];
+  }
+}
+
+// Adds rows[f][0, n) to field f of the records of indices[0, n) for every field f, except that
+// field max_field takes the larger of the two instead of the sum. The indices of a row are
+// distinct, so the four records of a block are distinct. Each record field receives exactly the
+// operation a scalar `record[f] += rows[f][k]` would apply.
+template <int kGroups>
+inline void AddRowToRecords(const std::int32_t* indices, std::int64_t n, const double* const* rows,
+                            int max_field, PackedRecords<kGroups>* records) {
+  constexpr int kFields = PackedRecords<kGroups>::kFields;
+  std::int64_t k = 0;
+#if defined(__AVX__)
+  for (; k + 4 <= n; k += 4) {
+    double* targets[4];
+    for (int lane = 0; lane < 4; ++lane) {
+      targets[lane] = records->record(static_cast<std::size_t>(indices[k + lane]));
+    }
+    for (int group = 0; group < kGroups; ++group) {
+      const int offset = 4 * group;
+      // Four fields of four neighbours, transposed to one vector per neighbour.
+      const __m256d f0 = _mm256_loadu_pd(rows[offset] + k);
+      const __m256d f1 = _mm256_loadu_pd(rows[offset + 1] + k);
+      const __m256d f2 = _mm256_loadu_pd(rows[offset + 2] + k);
+      const __m256d f3 = _mm256_loadu_pd(rows[offset + 3] + k);
+      const __m256d even01 = _mm256_unpacklo_pd(f0, f1), odd01 = _mm256_unpackhi_pd(f0, f1);
+      const __m256d even23 = _mm256_unpacklo_pd(f2, f3), odd23 = _mm256_unpackhi_pd(f2, f3);
+      const __m256d lanes[4] = {
+          _mm256_permute2f128_pd(even01, even23, 0x20), _mm256_permute2f128_pd(odd01, odd23, 0x20),
+          _mm256_permute2f128_pd(even01, even23, 0x31), _mm256_permute2f128_pd(odd01, odd23, 0x31)};
+      const int max_lane = max_field - offset;
+      const bool has_max = max_lane >= 0 && max_lane < 4;
+      const __m256d max_mask =
+          _mm256_castsi256_pd(_mm256_set_epi64x(max_lane == 3 ? -1 : 0, max_lane == 2 ? -1 : 0,
+                                                max_lane == 1 ? -1 : 0, max_lane == 0 ? -1 : 0));
+      for (int lane = 0; lane < 4; ++lane) {
+        double* target = targets[lane] + offset;
+        const __m256d old = _mm256_load_pd(target);
+        __m256d updated = _mm256_add_pd(old, lanes[lane]);
+        if (has_max) {
+          // max(old, new) as the scalar `new > old ? new : old`
+          const __m256d larger =
+              _mm256_blendv_pd(old, lanes[lane], _mm256_cmp_pd(lanes[lane], old, _CMP_GT_OQ));
+          updated = _mm256_blendv_pd(updated, larger, max_mask);
+        }
+        _mm256_store_pd(target, updated);
+      }
+    }
+  }
+#endif
+  for (; k < n; ++k) {
+    double* record = records->record(static_cast<std::size_t>(indices[k]));
+    for (int field = 0; field < kFields; ++field) {
+      const double value = rows[field][k];
+      record[field] = field == max_field ? (value > record[field] ? value : record[field])
+                                         : record[field] + value;
+    }
+  }
+}
+
+// Contiguous per-row buffers: n_fields arrays of the longest row's length rounded up to whole
+// vectors of four.
+class RowBuffers {
+ public:
+  RowBuffers(const std::vector<std::int64_t>& offsets, int n_fields) {
+    std::int64_t longest = 0;
+    for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
+      longest = std::max(longest, offsets[i + 1] - offsets[i]);
+    }
+    stride_ = static_cast<std::size_t>((longest + 3) / 4 * 4);
+    storage_.assign(stride_ * static_cast<std::size_t>(n_fields), 0.0);
+  }
+  double* field(int index) { return storage_.data() + stride_ * static_cast<std::size_t>(index); }
+
+ private:
+  std::size_t stride_ = 0;
+  std::vector<double> storage_;
+};
+
+}  // namespace undex::sph
