@@ -288,8 +288,6 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
       // One division per pair: 1/(hbar r D) gives inverse = 1/(hbar r), hence 1/hbar and 1/q,
       // and 1/D of the viscosity (D = ViscosityDenominator > 0; r = hbar stands in for a
       // coincident pair, whose result is masked).
-      // (Both operands of a selection are computed before it: an operation under a condition
-      // could trap and would keep the loop scalar where the target has no masked arithmetic.)
       const double r = std::sqrt(inside ? r2 : hbar2);
       const PairParticle particle_j{kStage ? staged_mass[slot] : mass[j],
                                     kStage ? staged_density[slot] : p.density[j],

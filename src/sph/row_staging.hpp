@@ -127,6 +127,7 @@ inline void AddRowToRecords(const std::int32_t* indices, std::int64_t n, const d
 class RowBuffers {
  public:
   RowBuffers(const std::vector<std::int64_t>& offsets, int n_fields) {
+    if (n_fields == 0) return;  // (the path that stages nothing does not pay for the scan)
     std::int64_t longest = 0;
     for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
       longest = std::max(longest, offsets[i + 1] - offsets[i]);
