@@ -34,6 +34,20 @@ class PackedRecords {
   double* records_ = nullptr;
 };
 
+#if defined(__AVX__)
+// The 4 x 4 transpose: vectors[v][lane] becomes vectors[lane][v].
+inline void Transpose4x4(__m256d vectors[4]) {
+  const __m256d even01 = _mm256_unpacklo_pd(vectors[0], vectors[1]);
+  const __m256d odd01 = _mm256_unpackhi_pd(vectors[0], vectors[1]);
+  const __m256d even23 = _mm256_unpacklo_pd(vectors[2], vectors[3]);
+  const __m256d odd23 = _mm256_unpackhi_pd(vectors[2], vectors[3]);
+  vectors[0] = _mm256_permute2f128_pd(even01, even23, 0x20);
+  vectors[1] = _mm256_permute2f128_pd(odd01, odd23, 0x20);
+  vectors[2] = _mm256_permute2f128_pd(even01, even23, 0x31);
+  vectors[3] = _mm256_permute2f128_pd(odd01, odd23, 0x31);
+}
+#endif
+
 // Copies field f of the records of indices[0, n) to rows[f][0, n) for every field f.
 template <int kGroups>
 inline void StageRow(const PackedRecords<kGroups>& records, const std::int32_t* indices,
@@ -48,14 +62,11 @@ inline void StageRow(const PackedRecords<kGroups>& records, const std::int32_t* 
     const double* r3 = records.record(static_cast<std::size_t>(indices[k + 3]));
     for (int group = 0; group < kGroups; ++group) {
       const int offset = 4 * group;
-      const __m256d a = _mm256_load_pd(r0 + offset), b = _mm256_load_pd(r1 + offset);
-      const __m256d c = _mm256_load_pd(r2 + offset), d = _mm256_load_pd(r3 + offset);
-      const __m256d ab_even = _mm256_unpacklo_pd(a, b), ab_odd = _mm256_unpackhi_pd(a, b);
-      const __m256d cd_even = _mm256_unpacklo_pd(c, d), cd_odd = _mm256_unpackhi_pd(c, d);
-      _mm256_storeu_pd(rows[offset] + k, _mm256_permute2f128_pd(ab_even, cd_even, 0x20));
-      _mm256_storeu_pd(rows[offset + 1] + k, _mm256_permute2f128_pd(ab_odd, cd_odd, 0x20));
-      _mm256_storeu_pd(rows[offset + 2] + k, _mm256_permute2f128_pd(ab_even, cd_even, 0x31));
-      _mm256_storeu_pd(rows[offset + 3] + k, _mm256_permute2f128_pd(ab_odd, cd_odd, 0x31));
+      __m256d fields[4] = {_mm256_load_pd(r0 + offset), _mm256_load_pd(r1 + offset),
+                           _mm256_load_pd(r2 + offset), _mm256_load_pd(r3 + offset)};
+      Transpose4x4(fields);
+      for (int field = 0; field < 4; ++field)
+        _mm256_storeu_pd(rows[offset + field] + k, fields[field]);
     }
   }
 #endif
@@ -83,15 +94,10 @@ inline void AddRowToRecords(const std::int32_t* indices, std::int64_t n, const d
     for (int group = 0; group < kGroups; ++group) {
       const int offset = 4 * group;
       // Four fields of four neighbours, transposed to one vector per neighbour.
-      const __m256d f0 = _mm256_loadu_pd(rows[offset] + k);
-      const __m256d f1 = _mm256_loadu_pd(rows[offset + 1] + k);
-      const __m256d f2 = _mm256_loadu_pd(rows[offset + 2] + k);
-      const __m256d f3 = _mm256_loadu_pd(rows[offset + 3] + k);
-      const __m256d even01 = _mm256_unpacklo_pd(f0, f1), odd01 = _mm256_unpackhi_pd(f0, f1);
-      const __m256d even23 = _mm256_unpacklo_pd(f2, f3), odd23 = _mm256_unpackhi_pd(f2, f3);
-      const __m256d lanes[4] = {
-          _mm256_permute2f128_pd(even01, even23, 0x20), _mm256_permute2f128_pd(odd01, odd23, 0x20),
-          _mm256_permute2f128_pd(even01, even23, 0x31), _mm256_permute2f128_pd(odd01, odd23, 0x31)};
+      __m256d lanes[4];
+      for (int field = 0; field < 4; ++field)
+        lanes[field] = _mm256_loadu_pd(rows[offset + field] + k);
+      Transpose4x4(lanes);
       const int max_lane = max_field - offset;
       const bool has_max = max_lane >= 0 && max_lane < 4;
       const __m256d max_mask =
