@@ -47,7 +47,8 @@ double ProcessCpuSeconds() {
 
 // Bytes held by the solver's per-particle data on this rank: every particle field (owned and
 // ghost), the neighbour list (candidates with the skin), and, estimated from the list, its
-// per-evaluation compacted copy and the two sets of rate arrays (6 doubles per particle each).
+// per-evaluation compacted copy and the two sets of rate arrays (6 doubles per particle each),
+// and the pair loops' packed records kept with the rates.
 double SolverBytes(const undex::sph::FluidSolver& solver) {
   auto& particles = const_cast<undex::sph::Particles&>(solver.particles());  // read only
   double bytes = 0.0;
@@ -59,6 +60,7 @@ double SolverBytes(const undex::sph::FluidSolver& solver) {
                                                 list.indices.capacity() * sizeof(std::int32_t));
   bytes += 2.0 * list_bytes;  // list + compacted copy
   bytes += 2.0 * 6.0 * sizeof(double) * static_cast<double>(particles.size());  // rate arrays
+  bytes += static_cast<double>(solver.rate_storage_bytes());  // the pair loops' packed records
   return bytes;
 }
 

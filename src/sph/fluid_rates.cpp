@@ -130,11 +130,15 @@ enum Interface : int { kPlainPairs = 0, kRiemannPairs = 1, kVolumePairs = 2 };
 template <KernelType kType, int kDim, bool kHalf, bool kHeat, int kExtras, bool kVolume,
           int kInterface>
 void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
-                    const ViscosityParameters& viscosity, double* __restrict ax,
-                    double* __restrict ay, double* __restrict az, double* __restrict density_rate,
-                    double* __restrict energy_rate, double* __restrict max_mu,
+                    const ViscosityParameters& viscosity, FluidRates* rates_out,
                     GeometryTerms* terms) {
   const FieldPointers p(particles);
+  double* __restrict ax = rates_out->ax.data();
+  double* __restrict ay = rates_out->ay.data();
+  double* __restrict az = rates_out->az.data();
+  double* __restrict density_rate = rates_out->density_rate.data();
+  double* __restrict energy_rate = rates_out->energy_rate.data();
+  double* __restrict max_mu = rates_out->max_mu.data();
   const double sigma = KernelNormalisation(kType, kDim);
   const double support2 = kKernelSupport * kKernelSupport;
   const std::size_t n_owned = list.n_owned();
@@ -206,22 +210,22 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   // Without SIMD gathers and scatters: the records of the inputs every loop reads of particle
   // j (position, h, velocity, pair mass, density, sound speed, pressure term, volume), a row's
   // staged copy of them, and the j-side terms of a row (acceleration, density and energy rates,
-  // mu, and with rings or shells the four geometric sums).
+  // mu, and with rings or shells the four geometric sums). A staged row is padded to whole
+  // vectors with particle i itself (a coincident pair: its terms are exact zeros, and its j-side
+  // terms are not added), so its loops have no scalar remainder, and its pair geometry (square
+  // root, division, kernel factor) is computed in a first pass of its own (below).
   constexpr bool kStage = !kSimdGatherScatter;
   constexpr bool kDefer = kHalf && !kSimdGatherScatter;
-  PackedRecords<3> records(kStage ? particles.size() : 0);
+  PackedRecords<3> records(kStage ? particles.size() : 0, &rates_out->packed_inputs, false);
   if constexpr (kStage) {
-    for (std::size_t k = 0; k < particles.size(); ++k) {
-      double* record = records.record(k);
-      const double fields[12] = {p.x[k],       p.y[k],           p.z[k],           p.h[k],
-                                 p.vx[k],      p.vy[k],          p.vz[k],          mass[k],
-                                 p.density[k], p.sound_speed[k], pressure_term[k], volume[k]};
-      std::copy(fields, fields + 12, record);
-    }
+    const double* fields[12] = {p.x,  p.y,  p.z,       p.h,           p.vx,          p.vy,
+                                p.vz, mass, p.density, p.sound_speed, pressure_term, volume};
+    PackRecords(fields, particles.size(), &records);
   }
-  RowBuffers staging(list.offsets, kStage ? 12 : 0);
-  double* staged_rows[12];
-  for (int field = 0; field < 12; ++field) staged_rows[field] = staging.field(kStage ? field : 0);
+  RowBuffers staging(list.offsets, kStage ? 16 : 0);
+  std::vector<std::int32_t> row_index(kStage ? staging.stride() : 0);
+  double* staged_rows[16];
+  for (int field = 0; field < 16; ++field) staged_rows[field] = staging.field(kStage ? field : 0);
   const double* __restrict staged_x = staged_rows[0];
   const double* __restrict staged_y = staged_rows[1];
   const double* __restrict staged_z = staged_rows[2];
@@ -234,13 +238,19 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   const double* __restrict staged_sound_speed = staged_rows[9];
   const double* __restrict staged_pressure_term = staged_rows[10];
   const double* __restrict staged_volume = staged_rows[11];
+  // and the pair geometry of the row (below).
+  double* __restrict staged_gradient_factor = staged_rows[12];
+  double* __restrict staged_inverse_denominator = staged_rows[13];
+  double* __restrict staged_inverse = staged_rows[14];
+  double* __restrict staged_r = staged_rows[15];
   // The half list's sums then go to per-particle records (acceleration, density rate | energy
   // rate, mu, and with rings or shells the conservative energy and dv_r/dr | the correction
   // sums G), copied to the arrays at the end: a row's j-side terms are added record by record
   // (AddRowToRecords), in the same order as the scatters would add them.
   constexpr int kAccumulatorGroups = kWeighted ? 3 : 2;
   constexpr int kMuField = 5;
-  PackedRecords<kAccumulatorGroups> accumulators(kDefer ? particles.size() : 0);
+  PackedRecords<kAccumulatorGroups> accumulators(kDefer ? particles.size() : 0,
+                                                 &rates_out->packed_sums, true);
   RowBuffers buffers(list.offsets, kDefer ? 4 * kAccumulatorGroups : 0);
   double* deferred_rows[4 * kAccumulatorGroups];
   for (int field = 0; field < 4 * kAccumulatorGroups; ++field) {
@@ -256,6 +266,33 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   double* __restrict deferred_radial = deferred_rows[kWeighted ? 7 : 0];
   double* __restrict deferred_correction_x = deferred_rows[kWeighted ? 8 : 0];
   double* __restrict deferred_correction_y = deferred_rows[kWeighted ? 9 : 0];
+  // Coincident particles exert no force on each other (x_ij = 0). Everything is computed for
+  // every lane and selected afterwards (no operation depends on a condition), which is what lets
+  // the compiler vectorise the loops.
+  auto Inside = [support2](double r2, double hbar) {
+    return (r2 < support2 * hbar * hbar) & (r2 > 0.0);
+  };
+  // The kernel gradient factor of a pair, 1/D of its viscosity and 1/(hbar r), from one division:
+  // 1/(hbar r D) gives 1/(hbar r), hence 1/hbar and 1/q, and 1/D (D = ViscosityDenominator > 0;
+  // r = hbar stands in for a coincident pair, whose result is masked).
+  struct PairGeometry {
+    double gradient_factor, inverse_denominator, inverse, r;
+  };
+  auto GeometryOf = [sigma, &viscosity](double r2, double hbar, bool inside, double density_i,
+                                        double density_j) {
+    const double hbar2 = hbar * hbar;
+    const double r2_safe = inside ? r2 : hbar2;
+    const double r = std::sqrt(r2_safe);
+    const double rho_bar = 0.5 * (density_i + density_j);
+    const double denominator = ViscosityDenominator(r2, hbar, rho_bar, viscosity);
+    const double inverse_all = r * (1.0 / (hbar * r2_safe * denominator));
+    const double inverse = denominator * inverse_all;
+    const double inverse_h = r * inverse;
+    const double q = r * inverse_h;
+    const double kernel_factor = sigma * InversePower(inverse_h, kDim + 2) *
+                                 KernelShapeDerivativeOverQ<kType>(q, hbar2 * inverse, kDim);
+    return PairGeometry{inside ? kernel_factor : 0.0, hbar * r * inverse_all, inverse, r};
+  };
   for (std::size_t i = 0; i < n_owned; ++i) {
     const PairParticle particle_i = particle_at(i);
     const std::int32_t material_i = material[i];
@@ -269,26 +306,42 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
     const double weight_i = kWeighted ? weight[i] : 1.0;
     const double inverse_weight_i = kWeighted ? inverse_weight[i] : 1.0;
     const std::int64_t row_begin = offsets[i], row_end = offsets[i + 1];
-    if constexpr (kStage) StageRow(records, indices + row_begin, row_end - row_begin, staged_rows);
+    const std::int64_t n_row = row_end - row_begin;
+    const std::int64_t n_loop = kStage ? (n_row + 3) / 4 * 4 : n_row;  // (padded)
+    if constexpr (kStage) {
+      StageRow(records, indices + row_begin, n_row, staged_rows);
+      std::copy(indices + row_begin, indices + row_end, row_index.data());
+      const double* own = records.record(i);
+      for (std::int64_t slot = n_row; slot < n_loop; ++slot) {
+        row_index[slot] = static_cast<std::int32_t>(i);
+        for (int field = 0; field < 12; ++field) staged_rows[field][slot] = own[field];
+      }
+      // The square root and the division first, in a loop of their own: its iterations are
+      // short, so many are in flight and their latencies overlap (in one loop with the pair
+      // terms, fewer than two iterations fit the out-of-order window).
+#pragma omp simd
+      for (std::int64_t slot = 0; slot < n_loop; ++slot) {
+        const double dx = xi - staged_x[slot], dy = yi - staged_y[slot], dz = zi - staged_z[slot];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        const double hbar = 0.5 * (hi + staged_h[slot]);
+        const PairGeometry geometry =
+            GeometryOf(r2, hbar, Inside(r2, hbar), particle_i.density, staged_density[slot]);
+        staged_gradient_factor[slot] = geometry.gradient_factor;
+        staged_inverse_denominator[slot] = geometry.inverse_denominator;
+        staged_inverse[slot] = geometry.inverse;
+        if constexpr (kInterface != kPlainPairs) staged_r[slot] = geometry.r;
+      }
+    }
 #pragma omp simd reduction(+ : acc_x, acc_y, acc_z, drho_i, de_i, correction_x_i, \
                                correction_y_i, conservative_energy_i, radial_gradient_i) reduction(max : mu_i)
-    for (std::int64_t k = row_begin; k < row_end; ++k) {
-      const std::int32_t j = indices[k];
-      const std::int64_t slot = k - row_begin;  // the position in the row's buffers
+    for (std::int64_t slot = 0; slot < n_loop; ++slot) {  // the position in the row's buffers
+      const std::int32_t j = kStage ? row_index[slot] : indices[row_begin + slot];
       const double dx = xi - (kStage ? staged_x[slot] : p.x[j]);
       const double dy = yi - (kStage ? staged_y[slot] : p.y[j]);
       const double dz = zi - (kStage ? staged_z[slot] : p.z[j]);
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double hbar = 0.5 * (hi + (kStage ? staged_h[slot] : p.h[j]));
-      // Coincident particles exert no force on each other (x_ij = 0).
-      // Everything is computed for every lane and selected afterwards (no operation depends on a
-      // condition), which is what lets the compiler vectorise the loop.
-      const double hbar2 = hbar * hbar;
-      const bool inside = (r2 < support2 * hbar2) & (r2 > 0.0);
-      // One division per pair: 1/(hbar r D) gives inverse = 1/(hbar r), hence 1/hbar and 1/q,
-      // and 1/D of the viscosity (D = ViscosityDenominator > 0; r = hbar stands in for a
-      // coincident pair, whose result is masked).
-      const double r = std::sqrt(inside ? r2 : hbar2);
+      const bool inside = Inside(r2, hbar);
       const PairParticle particle_j{kStage ? staged_mass[slot] : mass[j],
                                     kStage ? staged_density[slot] : p.density[j],
                                     p.pressure[j],
@@ -298,16 +351,15 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
                                     kStage ? staged_volume[slot] : volume[j],
                                     kExtended ? alpha[j] : 0.0,
                                     kVolume ? inverse_mass[j] : 0.0};
-      const double rho_bar = 0.5 * (particle_i.density + particle_j.density);
-      const double denominator = ViscosityDenominator(r2, hbar, rho_bar, viscosity);
-      const double inverse_all = 1.0 / (hbar * r * denominator);
-      const double inverse = denominator * inverse_all;
-      const double inverse_denominator = hbar * r * inverse_all;
-      const double inverse_h = r * inverse;
-      const double q = r * inverse_h;
-      const double kernel_factor = sigma * InversePower(inverse_h, kDim + 2) *
-                                   KernelShapeDerivativeOverQ<kType>(q, hbar2 * inverse, kDim);
-      const double gradient_factor = inside ? kernel_factor : 0.0;
+      const PairGeometry geometry =
+          kStage
+              ? PairGeometry{staged_gradient_factor[slot], staged_inverse_denominator[slot],
+                             staged_inverse[slot], kInterface != kPlainPairs ? staged_r[slot] : 0.0}
+              : GeometryOf(r2, hbar, inside, particle_i.density, particle_j.density);
+      const double gradient_factor = geometry.gradient_factor;
+      const double inverse_denominator = geometry.inverse_denominator;
+      const double inverse = geometry.inverse;
+      const double r = geometry.r;  // (read by the interface pairs only)
       const double dvx = vxi - (kStage ? staged_vx[slot] : p.vx[j]);
       const double dvy = vyi - (kStage ? staged_vy[slot] : p.vy[j]);
       const double dvz = vzi - (kStage ? staged_vz[slot] : p.vz[j]);
@@ -423,8 +475,8 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
       }
     }
     if constexpr (kDefer) {
-      AddRowToRecords(indices + row_begin, row_end - row_begin, deferred_rows, kMuField,
-                      &accumulators);
+      AddRowToRecords(indices + row_begin, row_end - row_begin, deferred_rows, kWeighted ? 10 : 6,
+                      kMuField, &accumulators);
       accumulator_i[0] += acc_x;
       accumulator_i[1] += acc_y;
       accumulator_i[2] += acc_z;
@@ -453,22 +505,19 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
     }
   }
   if constexpr (kDefer) {
-    // The arrays are zero on entry (ComputeFluidRates, above), so the records' sums are theirs.
-    for (std::size_t k = 0; k < particles.size(); ++k) {
-      const double* record = accumulators.record(k);
-      ax[k] += record[0];
-      ay[k] += record[1];
-      az[k] += record[2];
-      density_rate[k] += record[3];
-      energy_rate[k] += record[4];
-      max_mu[k] = record[kMuField] > max_mu[k] ? record[kMuField] : max_mu[k];
-      if constexpr (kWeighted) {
-        conservative_energy[k] += record[6];
-        radial_gradient[k] += record[7];
-        correction_sum_x[k] += record[8];
-        correction_sum_y[k] += record[9];
-      }
-    }
+    // The records hold the whole sums (and mu from 0): the arrays take them (ComputeFluidRates
+    // leaves the rate arrays unset for this path).
+    double* outputs[10] = {ax,
+                           ay,
+                           az,
+                           density_rate,
+                           energy_rate,
+                           max_mu,
+                           conservative_energy,
+                           radial_gradient,
+                           correction_sum_x,
+                           correction_sum_y};
+    UnpackRecords(accumulators, particles.size(), kWeighted ? 10 : 6, outputs);
   }
   // The ring and shell forms' energy equation: the pair terms above use the area masses m, so
   // they exchange sum_ij (M_j m_i - M_i m_j) (p_j/rho_j^2 + Pi_ij/2) v_i . grad_i W_ij of energy
@@ -487,60 +536,57 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
 // spherical forms (1D and 2D only), switch alphas with -sph_av_switch, else none.
 template <KernelType kType, int kDim, bool kHalf, bool kHeat, bool kVolume, int kInterface>
 void FluidRatesLoopForExtras(const Particles& p, const NeighbourList& list,
-                             const ViscosityParameters& viscosity, double* ax, double* ay,
-                             double* az, double* density_rate, double* energy_rate, double* max_mu,
+                             const ViscosityParameters& viscosity, FluidRates* rates,
                              GeometryTerms* terms) {
   if constexpr (kDim < 3) {
     if (p.geometry != Geometry::kPlanar) {
       FluidRatesLoop<kType, kDim, kHalf, kHeat, kRingsAndShells, kVolume, kInterface>(
-          p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+          p, list, viscosity, rates, terms);
       return;
     }
   }
   if (viscosity.use_switch) {
     FluidRatesLoop<kType, kDim, kHalf, kHeat, kSwitchAlphas, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+        p, list, viscosity, rates, terms);
   } else {
-    FluidRatesLoop<kType, kDim, kHalf, kHeat, kNoExtras, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+    FluidRatesLoop<kType, kDim, kHalf, kHeat, kNoExtras, kVolume, kInterface>(p, list, viscosity,
+                                                                              rates, terms);
   }
 }
 
 template <KernelType kType, bool kHalf, bool kHeat, bool kVolume, int kInterface>
 void FluidRatesLoopForDim(int dim, const Particles& p, const NeighbourList& list,
-                          const ViscosityParameters& viscosity, double* ax, double* ay, double* az,
-                          double* density_rate, double* energy_rate, double* max_mu,
+                          const ViscosityParameters& viscosity, FluidRates* rates,
                           GeometryTerms* terms) {
   if (dim == 1)
-    FluidRatesLoopForExtras<kType, 1, kHalf, kHeat, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+    FluidRatesLoopForExtras<kType, 1, kHalf, kHeat, kVolume, kInterface>(p, list, viscosity, rates,
+                                                                         terms);
   if (dim == 2)
-    FluidRatesLoopForExtras<kType, 2, kHalf, kHeat, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+    FluidRatesLoopForExtras<kType, 2, kHalf, kHeat, kVolume, kInterface>(p, list, viscosity, rates,
+                                                                         terms);
   if (dim == 3)
-    FluidRatesLoopForExtras<kType, 3, kHalf, kHeat, kVolume, kInterface>(
-        p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+    FluidRatesLoopForExtras<kType, 3, kHalf, kHeat, kVolume, kInterface>(p, list, viscosity, rates,
+                                                                         terms);
 }
 
 // An interface treatment has no artificial heat (the caller refuses the combination).
 template <KernelType kType, bool kVolume, int kInterface>
 void FluidRatesLoopForKernel(int dim, const Particles& p, const NeighbourList& list,
-                             const ViscosityParameters& viscosity, double* ax, double* ay,
-                             double* az, double* density_rate, double* energy_rate, double* max_mu,
+                             const ViscosityParameters& viscosity, FluidRates* rates,
                              GeometryTerms* terms) {
   const bool heat = kInterface == kPlainPairs && viscosity.heat > 0.0;
   if (list.half && !heat)
-    FluidRatesLoopForDim<kType, true, false, kVolume, kInterface>(
-        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+    FluidRatesLoopForDim<kType, true, false, kVolume, kInterface>(dim, p, list, viscosity, rates,
+                                                                  terms);
   if (list.half && heat)
     FluidRatesLoopForDim<kType, true, kInterface == kPlainPairs, kVolume, kInterface>(
-        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+        dim, p, list, viscosity, rates, terms);
   if (!list.half && !heat)
-    FluidRatesLoopForDim<kType, false, false, kVolume, kInterface>(
-        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+    FluidRatesLoopForDim<kType, false, false, kVolume, kInterface>(dim, p, list, viscosity, rates,
+                                                                   terms);
   if (!list.half && heat)
     FluidRatesLoopForDim<kType, false, kInterface == kPlainPairs, kVolume, kInterface>(
-        dim, p, list, viscosity, ax, ay, az, density_rate, energy_rate, max_mu, terms);
+        dim, p, list, viscosity, rates, terms);
 }
 
 // Summation density rho_i = m_i W(0, h_i) + sum_j m_j W(r_ij, hbar_ij) over the list, or with
@@ -608,14 +654,10 @@ void FluidRatesForForm(const Particles& particles, const NeighbourList& list, Ke
                        GeometryTerms* terms) {
   if (kernel == KernelType::kCubicSpline) {
     FluidRatesLoopForKernel<KernelType::kCubicSpline, kVolume, kInterface>(
-        particles.dim, particles, list, viscosity, rates->ax.data(), rates->ay.data(),
-        rates->az.data(), rates->density_rate.data(), rates->energy_rate.data(),
-        rates->max_mu.data(), terms);
+        particles.dim, particles, list, viscosity, rates, terms);
   } else {
     FluidRatesLoopForKernel<KernelType::kWendlandC2, kVolume, kInterface>(
-        particles.dim, particles, list, viscosity, rates->ax.data(), rates->ay.data(),
-        rates->az.data(), rates->density_rate.data(), rates->energy_rate.data(),
-        rates->max_mu.data(), terms);
+        particles.dim, particles, list, viscosity, rates, terms);
   }
 }
 
@@ -637,9 +679,16 @@ void ComputeFluidRates(const Particles& particles, const NeighbourList& list, Ke
                        const ViscosityParameters& viscosity, FluidRates* rates, PairForm form,
                        AxisForm axis_form) {
   const std::size_t n = particles.size();
+  // The loops add to zeroed arrays, except that a half list without SIMD scatters sums in
+  // records and writes every entry at the end (FluidRatesLoop).
+  const bool written_whole = list.half && !kSimdGatherScatter;
   for (auto* field : {&rates->ax, &rates->ay, &rates->az, &rates->density_rate, &rates->energy_rate,
                       &rates->max_mu}) {
-    field->assign(n, 0.0);
+    if (written_whole) {
+      field->resize(n);
+    } else {
+      field->assign(n, 0.0);
+    }
   }
   GeometryTerms terms;
   if (form == PairForm::kVolume) {

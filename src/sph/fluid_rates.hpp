@@ -54,6 +54,9 @@ enum class AxisForm : int { kCompatible = 0, kConservative = 1 };
 // Rates of every particle (owned and ghost; only owned entries are complete).
 struct FluidRates {
   std::vector<double> ax, ay, az, density_rate, energy_rate, max_mu;
+  // Working storage of the pair loops (per-particle packed records of their inputs and sums),
+  // kept here so that repeated evaluations into the same rates reuse it.
+  std::vector<double> packed_inputs, packed_sums;
 };
 
 // dv/dt (without body forces), de/dt, drho/dt and max |mu| of the owned particles.

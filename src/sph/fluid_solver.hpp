@@ -100,6 +100,10 @@ class FluidSolver {
   long n_rebuilds() const { return n_rebuilds_; }
   // Compactions of the list to the pairs within (2 + margin) hbar (see EvaluateRates).
   long n_compactions() const { return n_compactions_; }
+  // Bytes of the pair loops' working storage kept between steps on this rank (FluidRates).
+  std::size_t rate_storage_bytes() const {
+    return sizeof(double) * (scratch_.packed_inputs.capacity() + scratch_.packed_sums.capacity());
+  }
 
   // Mass, momentum and energies of the owned particles, summed over ranks. Collective.
   PetscErrorCode ComputeBudget(Budget* global) const;

@@ -26,6 +26,14 @@ class PackedRecords {
     const std::size_t skip = ((32 - address % 32) % 32) / sizeof(double);
     records_ = storage_.data() + skip;
   }
+  // Records in caller-kept storage (reused between calls; zeroed when `zero`).
+  PackedRecords(std::size_t n, std::vector<double>* storage, bool zero) {
+    if (storage->size() < n * kFields + 4) storage->resize(n * kFields + 4);
+    const auto address = reinterpret_cast<std::uintptr_t>(storage->data());
+    const std::size_t skip = ((32 - address % 32) % 32) / sizeof(double);
+    records_ = storage->data() + skip;
+    if (zero) std::fill(records_, records_ + n * kFields, 0.0);
+  }
   double* record(std::size_t particle) { return records_ + particle * kFields; }
   const double* record(std::size_t particle) const { return records_ + particle * kFields; }
 
@@ -76,13 +84,61 @@ inline void StageRow(const PackedRecords<kGroups>& records, const std::int32_t* 
   }
 }
 
-// Adds rows[f][0, n) to field f of the records of indices[0, n) for every field f, except that
-// field max_field takes the larger of the two instead of the sum. The indices of a row are
-// distinct, so the four records of a block are distinct. Each record field receives exactly the
-// operation a scalar `record[f] += rows[f][k]` would apply.
+// Packs fields[f][0, n) into field f of the records 0..n-1 (all 4 kGroups fields), and back:
+// UnpackRecords copies field f of the records to fields[f][0, n) for f < n_fields.
+template <int kGroups>
+inline void PackRecords(const double* const* fields, std::size_t n,
+                        PackedRecords<kGroups>* records) {
+  constexpr int kFields = PackedRecords<kGroups>::kFields;
+  std::size_t k = 0;
+#if defined(__AVX__)
+  for (; k + 4 <= n; k += 4) {
+    for (int group = 0; group < kGroups; ++group) {
+      const int offset = 4 * group;
+      __m256d vectors[4];
+      for (int field = 0; field < 4; ++field)
+        vectors[field] = _mm256_loadu_pd(fields[offset + field] + k);
+      Transpose4x4(vectors);
+      for (int lane = 0; lane < 4; ++lane)
+        _mm256_store_pd(records->record(k + lane) + offset, vectors[lane]);
+    }
+  }
+#endif
+  for (; k < n; ++k) {
+    for (int field = 0; field < kFields; ++field) records->record(k)[field] = fields[field][k];
+  }
+}
+
+template <int kGroups>
+inline void UnpackRecords(const PackedRecords<kGroups>& records, std::size_t n, int n_fields,
+                          double* const* fields) {
+  std::size_t k = 0;
+#if defined(__AVX__)
+  for (; k + 4 <= n; k += 4) {
+    for (int group = 0; group < kGroups && 4 * group < n_fields; ++group) {
+      const int offset = 4 * group;
+      __m256d vectors[4];
+      for (int lane = 0; lane < 4; ++lane)
+        vectors[lane] = _mm256_load_pd(records.record(k + lane) + offset);
+      Transpose4x4(vectors);
+      for (int field = 0; field < 4 && offset + field < n_fields; ++field)
+        _mm256_storeu_pd(fields[offset + field] + k, vectors[field]);
+    }
+  }
+#endif
+  for (; k < n; ++k) {
+    for (int field = 0; field < n_fields; ++field) fields[field][k] = records.record(k)[field];
+  }
+}
+
+// Adds rows[f][0, n) to field f of the records of indices[0, n) for the fields f < n_fields
+// (the others are left alone), except that field max_field takes the larger of the two instead
+// of the sum. The indices of a row are distinct, so the four records of a block are distinct.
+// Each record field receives exactly the operation a scalar `record[f] += rows[f][k]` would
+// apply.
 template <int kGroups>
 inline void AddRowToRecords(const std::int32_t* indices, std::int64_t n, const double* const* rows,
-                            int max_field, PackedRecords<kGroups>* records) {
+                            int n_fields, int max_field, PackedRecords<kGroups>* records) {
   constexpr int kFields = PackedRecords<kGroups>::kFields;
   std::int64_t k = 0;
 #if defined(__AVX__)
@@ -91,14 +147,34 @@ inline void AddRowToRecords(const std::int32_t* indices, std::int64_t n, const d
     for (int lane = 0; lane < 4; ++lane) {
       targets[lane] = records->record(static_cast<std::size_t>(indices[k + lane]));
     }
-    for (int group = 0; group < kGroups; ++group) {
+    for (int group = 0; group < kGroups && 4 * group < n_fields; ++group) {
       const int offset = 4 * group;
+      const int max_lane = max_field - offset;  // the maximum's place in the group, if there
+      if (n_fields - offset == 2) {
+        // Two fields: pairs of them, one 128-bit half per neighbour.
+        const __m256d first = _mm256_loadu_pd(rows[offset] + k);
+        const __m256d second = _mm256_loadu_pd(rows[offset + 1] + k);
+        const __m256d even = _mm256_unpacklo_pd(first, second);  // neighbours 0 and 2
+        const __m256d odd = _mm256_unpackhi_pd(first, second);   // neighbours 1 and 3
+        const __m128d pairs[4] = {_mm256_castpd256_pd128(even), _mm256_castpd256_pd128(odd),
+                                  _mm256_extractf128_pd(even, 1), _mm256_extractf128_pd(odd, 1)};
+        const __m128d max_mask =
+            _mm_castsi128_pd(_mm_set_epi64x(max_lane == 1 ? -1 : 0, max_lane == 0 ? -1 : 0));
+        for (int lane = 0; lane < 4; ++lane) {
+          double* target = targets[lane] + offset;
+          const __m128d old = _mm_load_pd(target);
+          // max(new, old) is the scalar `new > old ? new : old`
+          const __m128d updated =
+              _mm_blendv_pd(_mm_add_pd(old, pairs[lane]), _mm_max_pd(pairs[lane], old), max_mask);
+          _mm_store_pd(target, updated);
+        }
+        continue;
+      }
       // Four fields of four neighbours, transposed to one vector per neighbour.
       __m256d lanes[4];
       for (int field = 0; field < 4; ++field)
         lanes[field] = _mm256_loadu_pd(rows[offset + field] + k);
       Transpose4x4(lanes);
-      const int max_lane = max_field - offset;
       const bool has_max = max_lane >= 0 && max_lane < 4;
       const __m256d max_mask =
           _mm256_castsi256_pd(_mm256_set_epi64x(max_lane == 3 ? -1 : 0, max_lane == 2 ? -1 : 0,
@@ -108,10 +184,7 @@ inline void AddRowToRecords(const std::int32_t* indices, std::int64_t n, const d
         const __m256d old = _mm256_load_pd(target);
         __m256d updated = _mm256_add_pd(old, lanes[lane]);
         if (has_max) {
-          // max(old, new) as the scalar `new > old ? new : old`
-          const __m256d larger =
-              _mm256_blendv_pd(old, lanes[lane], _mm256_cmp_pd(lanes[lane], old, _CMP_GT_OQ));
-          updated = _mm256_blendv_pd(updated, larger, max_mask);
+          updated = _mm256_blendv_pd(updated, _mm256_max_pd(lanes[lane], old), max_mask);
         }
         _mm256_store_pd(target, updated);
       }
@@ -120,7 +193,7 @@ inline void AddRowToRecords(const std::int32_t* indices, std::int64_t n, const d
 #endif
   for (; k < n; ++k) {
     double* record = records->record(static_cast<std::size_t>(indices[k]));
-    for (int field = 0; field < kFields; ++field) {
+    for (int field = 0; field < n_fields && field < kFields; ++field) {
       const double value = rows[field][k];
       record[field] = field == max_field ? (value > record[field] ? value : record[field])
                                          : record[field] + value;
@@ -142,6 +215,7 @@ class RowBuffers {
     storage_.assign(stride_ * static_cast<std::size_t>(n_fields), 0.0);
   }
   double* field(int index) { return storage_.data() + stride_ * static_cast<std::size_t>(index); }
+  std::size_t stride() const { return stride_; }
 
  private:
   std::size_t stride_ = 0;

@@ -1,6 +1,7 @@
 // The row staging of the pair loops on targets without SIMD gathers and scatters
-// (row_staging.hpp): staged rows are exact copies of the records, and the record updates equal
-// the scalar sums and maxima bit for bit, for rows of every length modulo the vector width.
+// (row_staging.hpp): staged rows are exact copies of the records, packing and unpacking copy the
+// fields, and the record updates equal the scalar sums and maxima bit for bit, for rows of every
+// length modulo the vector width.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,39 +49,81 @@ TEST(RowStaging, StagedRowsCopyTheRecords) {
   }
 }
 
-TEST(RowStaging, RecordUpdatesEqualScalarSumsAndMaxima) {
-  std::mt19937 generator(11);
+// Packing fields into records and unpacking them (all fields, or the first n_fields) copies
+// every value, for counts of every length modulo the vector width.
+TEST(RowStaging, PackedRecordsRoundTripTheFields) {
+  std::mt19937 generator(5);
   std::uniform_real_distribution<double> value(-1.0, 1.0);
-  const std::size_t count = 60;
-  const int max_field = 5;
-  PackedRecords<kGroups> records(count);
-  std::vector<double> expected(count * kFields);
-  for (std::size_t k = 0; k < count; ++k) {
+  for (std::size_t count : {0, 1, 3, 4, 9, 30}) {
+    std::vector<std::vector<double>> fields(kFields, std::vector<double>(count));
+    const double* inputs[kFields];
     for (int field = 0; field < kFields; ++field) {
-      records.record(k)[field] = expected[k * kFields + field] = value(generator);
+      for (double& entry : fields[field]) entry = value(generator);
+      inputs[field] = fields[field].data();
     }
-  }
-  // Several rows in turn, so that records receive several updates.
-  for (std::size_t n : {1, 2, 4, 7, 12, 41, 43}) {
-    const std::vector<std::int32_t> row = RandomRow(count, n, &generator);
-    const std::vector<std::int64_t> offsets = {0, static_cast<std::int64_t>(n)};
-    RowBuffers buffers(offsets, kFields);
-    double* rows[kFields];
-    for (int field = 0; field < kFields; ++field) {
-      rows[field] = buffers.field(field);
-      for (std::size_t k = 0; k < n; ++k) rows[field][k] = value(generator);
-    }
-    AddRowToRecords(row.data(), static_cast<std::int64_t>(n), rows, max_field, &records);
-    for (std::size_t k = 0; k < n; ++k) {
-      for (int field = 0; field < kFields; ++field) {
-        double& target = expected[static_cast<std::size_t>(row[k]) * kFields + field];
-        target = field == max_field ? std::max(target, rows[field][k]) : target + rows[field][k];
-      }
-    }
+    PackedRecords<kGroups> records(count);
+    PackRecords(inputs, count, &records);
     for (std::size_t k = 0; k < count; ++k) {
       for (int field = 0; field < kFields; ++field) {
-        ASSERT_EQ(records.record(k)[field], expected[k * kFields + field])
-            << "after a row of " << n << ": particle " << k << ", field " << field;
+        ASSERT_EQ(records.record(k)[field], fields[field][k])
+            << "count " << count << ", record " << k << ", field " << field;
+      }
+    }
+    for (int n_fields : {kFields, 6}) {
+      std::vector<std::vector<double>> outputs(kFields, std::vector<double>(count, 7.0));
+      double* targets[kFields];
+      for (int field = 0; field < kFields; ++field) targets[field] = outputs[field].data();
+      UnpackRecords(records, count, n_fields, targets);
+      for (int field = 0; field < kFields; ++field) {
+        for (std::size_t k = 0; k < count; ++k) {
+          ASSERT_EQ(outputs[field][k], field < n_fields ? fields[field][k] : 7.0)
+              << "count " << count << ", " << n_fields << " fields, entry " << k << ", field "
+              << field;
+        }
+      }
+    }
+  }
+}
+
+// All fields, and the loops' partial sets (six: the maximum in a group of two; ten: in a group
+// of four, then a group of two); the fields past n_fields stay as they were.
+TEST(RowStaging, RecordUpdatesEqualScalarSumsAndMaxima) {
+  for (int n_fields : {kFields, 10, 6}) {
+    std::mt19937 generator(11);
+    std::uniform_real_distribution<double> value(-1.0, 1.0);
+    const std::size_t count = 60;
+    const int max_field = 5;
+    PackedRecords<kGroups> records(count);
+    std::vector<double> expected(count * kFields);
+    for (std::size_t k = 0; k < count; ++k) {
+      for (int field = 0; field < kFields; ++field) {
+        records.record(k)[field] = expected[k * kFields + field] = value(generator);
+      }
+    }
+    // Several rows in turn, so that records receive several updates.
+    for (std::size_t n : {1, 2, 4, 7, 12, 41, 43}) {
+      const std::vector<std::int32_t> row = RandomRow(count, n, &generator);
+      const std::vector<std::int64_t> offsets = {0, static_cast<std::int64_t>(n)};
+      RowBuffers buffers(offsets, kFields);
+      double* rows[kFields];
+      for (int field = 0; field < kFields; ++field) {
+        rows[field] = buffers.field(field);
+        for (std::size_t k = 0; k < n; ++k) rows[field][k] = value(generator);
+      }
+      AddRowToRecords(row.data(), static_cast<std::int64_t>(n), rows, n_fields, max_field,
+                      &records);
+      for (std::size_t k = 0; k < n; ++k) {
+        for (int field = 0; field < n_fields; ++field) {
+          double& target = expected[static_cast<std::size_t>(row[k]) * kFields + field];
+          target = field == max_field ? std::max(target, rows[field][k]) : target + rows[field][k];
+        }
+      }
+      for (std::size_t k = 0; k < count; ++k) {
+        for (int field = 0; field < kFields; ++field) {
+          ASSERT_EQ(records.record(k)[field], expected[k * kFields + field])
+              << n_fields << " fields, after a row of " << n << ": particle " << k << ", field "
+              << field;
+        }
       }
     }
   }
