@@ -132,12 +132,14 @@ PetscErrorCode MeasureBox(MPI_Comm comm, PetscInt n, PetscInt steps, PetscInt wa
 
 PetscErrorCode RunBenchmark(MPI_Comm comm) {
   PetscInt sizes[16] = {22, 40, 47, 100};
-  PetscInt n_sizes = 4, steps = 20, warmup = 3;
+  PetscInt n_sizes = 16, steps = 20, warmup = 3;  // up to 16 sizes; 4 by default
   int n_ranks = 1;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "bench_", "SPH throughput benchmark", nullptr);
+  PetscBool sizes_given = PETSC_FALSE;
   PetscCall(PetscOptionsIntArray("-n", "Particles per side of the periodic box (a list)", nullptr,
-                                 sizes, &n_sizes, nullptr));
+                                 sizes, &n_sizes, &sizes_given));
+  if (!sizes_given) n_sizes = 4;  // (PETSc sets the count to 0 when the option is absent)
   PetscCall(PetscOptionsInt("-steps", "Timed steps per size", nullptr, steps, &steps, nullptr));
   PetscCall(PetscOptionsInt("-warmup", "Untimed steps first", nullptr, warmup, &warmup, nullptr));
   PetscOptionsEnd();
