@@ -9,11 +9,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <string>
 #include <vector>
 
-#include "app/scenes/fluid_scene.hpp"
-#include "materials/material_library.hpp"
+#include "benchmark_box.hpp"
 #include "sph/fluid_rates.hpp"
 #include "sph/fluid_solver.hpp"
 #include "sph/neighbour_list.hpp"
@@ -39,7 +37,6 @@ std::vector<double> TimeCalls(const undex::sph::Particles& particles,
 PetscErrorCode RunBenchmark(MPI_Comm comm) {
   PetscInt n = 40, calls = 30, warmup = 3;
   undex::materials::MaterialLibrary materials;
-  undex::FluidScene scene;
   undex::sph::FluidSolver solver;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "bench_", "Force loop benchmark", nullptr);
@@ -52,14 +49,7 @@ PetscErrorCode RunBenchmark(MPI_Comm comm) {
   PetscOptionsEnd();
   PetscCheck(n > 0 && calls > 0 && warmup >= 0, comm, PETSC_ERR_USER_INPUT,
              "-bench_n and -bench_calls must be positive and -bench_warmup not negative");
-  PetscCall(materials.SetFromOptions(comm));
-  PetscCall(PetscOptionsSetValue(nullptr, "-box_n", std::to_string(n).c_str()));
-  PetscCall(PetscOptionsSetValue(nullptr, "-box_dim", "3"));
-  PetscCall(PetscOptionsSetValue(nullptr, "-box_perturbation", "0.01"));
-  PetscCall(CreateFluidScene(comm, "periodic_box", materials, &scene));
-  PetscCall(solver.SetFromOptions(comm));
-  PetscCall(solver.Setup(&materials, scene.domain, std::move(scene.particles)));
-  for (PetscInt step = 0; step < warmup; ++step) PetscCall(solver.Step(1e30));
+  PetscCall(SetUpBenchmarkBox(comm, n, warmup, &materials, &solver));
   const undex::sph::Particles& particles = solver.particles();
   // The pairs within the support now (the solver's own loop list also keeps a small margin).
   undex::sph::NeighbourList active, empty;

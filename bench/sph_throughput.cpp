@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "app/scenes/fluid_scene.hpp"
+#include "benchmark_box.hpp"
 #include "core/error.hpp"
 #include "core/stages.hpp"
 #include "materials/material_library.hpp"
@@ -80,17 +80,9 @@ struct Measurement {
 PetscErrorCode MeasureBox(MPI_Comm comm, PetscInt n, PetscInt steps, PetscInt warmup,
                           Measurement* result) {
   undex::materials::MaterialLibrary materials;
-  undex::FluidScene scene;
   undex::sph::FluidSolver solver;
   PetscFunctionBeginUser;
-  PetscCall(materials.SetFromOptions(comm));
-  PetscCall(PetscOptionsSetValue(nullptr, "-box_n", std::to_string(n).c_str()));
-  PetscCall(PetscOptionsSetValue(nullptr, "-box_dim", "3"));
-  PetscCall(PetscOptionsSetValue(nullptr, "-box_perturbation", "0.01"));
-  PetscCall(CreateFluidScene(comm, "periodic_box", materials, &scene));
-  PetscCall(solver.SetFromOptions(comm));
-  PetscCall(solver.Setup(&materials, scene.domain, std::move(scene.particles)));
-  for (PetscInt s = 0; s < warmup; ++s) PetscCall(solver.Step(1e30));
+  PetscCall(SetUpBenchmarkBox(comm, n, warmup, &materials, &solver));
   PetscCallMPI(MPI_Barrier(comm));
   undex::ResetStageTimes();
   const long rebuilds_before = solver.n_rebuilds();
