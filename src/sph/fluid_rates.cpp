@@ -74,6 +74,11 @@ constexpr bool kSimdGatherScatter = true;
 #else
 constexpr bool kSimdGatherScatter = false;
 #endif
+// Whether a loop over a list sums the half list's j-side terms in packed records and writes
+// every rate entry from them at the end (else it adds to arrays zeroed by ComputeFluidRates).
+constexpr bool SumsInRecords(bool half_list) {
+  return half_list && !kSimdGatherScatter;
+}
 
 double InversePower(double inverse_h, int power) {
   double result = 1.0;
@@ -215,7 +220,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   // terms are not added), so its loops have no scalar remainder, and its pair geometry (square
   // root, division, kernel factor) is computed in a first pass of its own (below).
   constexpr bool kStage = !kSimdGatherScatter;
-  constexpr bool kDefer = kHalf && !kSimdGatherScatter;
+  constexpr bool kDefer = SumsInRecords(kHalf);
   PackedRecords<3> records(kStage ? particles.size() : 0, &rates_out->packed_inputs, false);
   if constexpr (kStage) {
     const double* fields[12] = {p.x,  p.y,  p.z,       p.h,           p.vx,          p.vy,
@@ -679,9 +684,7 @@ void ComputeFluidRates(const Particles& particles, const NeighbourList& list, Ke
                        const ViscosityParameters& viscosity, FluidRates* rates, PairForm form,
                        AxisForm axis_form) {
   const std::size_t n = particles.size();
-  // The loops add to zeroed arrays, except that a half list without SIMD scatters sums in
-  // records and writes every entry at the end (FluidRatesLoop).
-  const bool written_whole = list.half && !kSimdGatherScatter;
+  const bool written_whole = SumsInRecords(list.half);
   for (auto* field : {&rates->ax, &rates->ay, &rates->az, &rates->density_rate, &rates->energy_rate,
                       &rates->max_mu}) {
     if (written_whole) {

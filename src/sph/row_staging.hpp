@@ -21,11 +21,8 @@ template <int kGroups>
 class PackedRecords {
  public:
   static constexpr int kFields = 4 * kGroups;
-  explicit PackedRecords(std::size_t n) : storage_(n * kFields + 4, 0.0) {
-    const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
-    const std::size_t skip = ((32 - address % 32) % 32) / sizeof(double);
-    records_ = storage_.data() + skip;
-  }
+  // Zeroed records in storage of their own.
+  explicit PackedRecords(std::size_t n) : PackedRecords(n, &storage_, true) {}
   // Records in caller-kept storage (reused between calls; zeroed when `zero`).
   PackedRecords(std::size_t n, std::vector<double>* storage, bool zero) {
     if (storage->size() < n * kFields + 4) storage->resize(n * kFields + 4);
