@@ -216,9 +216,10 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   // j (position, h, velocity, pair mass, density, sound speed, pressure term, volume), a row's
   // staged copy of them, and the j-side terms of a row (acceleration, density and energy rates,
   // mu, and with rings or shells the four geometric sums). A staged row is padded to whole
-  // vectors with particle i itself (a coincident pair: its terms are exact zeros, and its j-side
-  // terms are not added), so its loops have no scalar remainder, and its pair geometry (square
-  // root, division, kernel factor) is computed in a first pass of its own (below).
+  // vectors with particle i itself (a coincident pair: its terms are exact zeros, so adding its
+  // j-side terms to i's record leaves it as it is), so its staging, loops and record updates
+  // have no scalar remainder, and its pair geometry (square root, division, kernel factor) is
+  // computed in a first pass of its own (below).
   constexpr bool kStage = !kSimdGatherScatter;
   constexpr bool kDefer = SumsInRecords(kHalf);
   PackedRecords<3> records(kStage ? particles.size() : 0, &rates_out->packed_inputs, false);
@@ -314,13 +315,9 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
     const std::int64_t n_row = row_end - row_begin;
     const std::int64_t n_loop = kStage ? (n_row + 3) / 4 * 4 : n_row;  // (padded)
     if constexpr (kStage) {
-      StageRow(records, indices + row_begin, n_row, staged_rows);
       std::copy(indices + row_begin, indices + row_end, row_index.data());
-      const double* own = records.record(i);
-      for (std::int64_t slot = n_row; slot < n_loop; ++slot) {
-        row_index[slot] = static_cast<std::int32_t>(i);
-        for (int field = 0; field < 12; ++field) staged_rows[field][slot] = own[field];
-      }
+      std::fill(row_index.data() + n_row, row_index.data() + n_loop, static_cast<std::int32_t>(i));
+      StageRow(records, row_index.data(), n_loop, staged_rows);
       // The square root and the division first, in a loop of their own: its iterations are
       // short, so many are in flight and their latencies overlap (in one loop with the pair
       // terms, fewer than two iterations fit the out-of-order window).
@@ -480,8 +477,8 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
       }
     }
     if constexpr (kDefer) {
-      AddRowToRecords(indices + row_begin, row_end - row_begin, deferred_rows, kWeighted ? 10 : 6,
-                      kMuField, &accumulators);
+      AddRowToRecords(row_index.data(), n_loop, deferred_rows, kWeighted ? 10 : 6, kMuField,
+                      &accumulators);
       accumulator_i[0] += acc_x;
       accumulator_i[1] += acc_y;
       accumulator_i[2] += acc_z;

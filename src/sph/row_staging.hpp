@@ -130,9 +130,10 @@ inline void UnpackRecords(const PackedRecords<kGroups>& records, std::size_t n, 
 
 // Adds rows[f][0, n) to field f of the records of indices[0, n) for the fields f < n_fields
 // (the others are left alone), except that field max_field takes the larger of the two instead
-// of the sum. The indices of a row are distinct, so the four records of a block are distinct.
-// Each record field receives exactly the operation a scalar `record[f] += rows[f][k]` would
-// apply.
+// of the sum. Each record field receives exactly the operations a scalar loop over k of
+// `record[f] += rows[f][k]` would apply, in row order, also where an index repeats (the pair
+// loops pad a row to whole vectors by repeating one particle): the four updates of a block are
+// applied one after the other.
 template <int kGroups>
 inline void AddRowToRecords(const std::int32_t* indices, std::int64_t n, const double* const* rows,
                             int n_fields, int max_field, PackedRecords<kGroups>* records) {

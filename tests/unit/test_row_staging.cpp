@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "sph/row_staging.hpp"
@@ -100,9 +101,18 @@ TEST(RowStaging, RecordUpdatesEqualScalarSumsAndMaxima) {
         records.record(k)[field] = expected[k * kFields + field] = value(generator);
       }
     }
-    // Several rows in turn, so that records receive several updates.
-    for (std::size_t n : {1, 2, 4, 7, 12, 41, 43}) {
-      const std::vector<std::int32_t> row = RandomRow(count, n, &generator);
+    // Several rows in turn, so that records receive several updates; and the same rows padded
+    // to whole vectors with one more particle repeated (as the pair loops pad a row with i), whose
+    // updates in one block must apply one after the other.
+    const std::pair<std::size_t, bool> rows_in_turn[] = {
+        {1, false},  {2, false}, {4, false}, {7, false}, {12, false}, {41, false},
+        {43, false}, {1, true},  {2, true},  {7, true},  {41, true}};
+    for (const auto& [length, padded] : rows_in_turn) {
+      std::vector<std::int32_t> row = RandomRow(count, length + 1, &generator);
+      const std::int32_t repeated = row.back();
+      row.pop_back();
+      while (padded && row.size() % 4 != 0) row.push_back(repeated);
+      const std::size_t n = row.size();
       const std::vector<std::int64_t> offsets = {0, static_cast<std::int64_t>(n)};
       RowBuffers buffers(offsets, kFields);
       double* rows[kFields];
