@@ -138,6 +138,22 @@ int Domain::AxisTransform(int transform, int axis) {
   return transform / kAxisTransformBase[axis] % 5;
 }
 
+bool Domain::IsTranslation(int transform) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (AxisTransform(transform, axis) > 2) return false;
+  }
+  return true;
+}
+
+int Domain::InverseTranslation(int transform) {
+  int inverse = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int code = AxisTransform(transform, axis);
+    inverse += kAxisTransformBase[axis] * (code == 1 ? 2 : code == 2 ? 1 : code);
+  }
+  return inverse;
+}
+
 void Domain::ApplyTransform(int transform, Particles* particles, std::size_t index) const {
   TransformGhost(transform, particles, index, 0x1FFu);
 }

@@ -71,6 +71,19 @@ class Domain {
   // acceleration components among them get the ghost's transform. An unknown name is an error.
   PetscErrorCode RefreshGhostFields(Particles* particles, const std::vector<std::string>& fields);
 
+  // Collective. The reverse of RefreshGhosts for the pair sums of a list that holds a pair with a
+  // translated ghost on one side only (FluidSolver, ListTranslatedPairsOnce): the entries of every
+  // translated ghost (a halo copy or a periodic image; mirror ghosts are left out) in `sums` are
+  // added to its source's, and in `maxima` the source takes the larger. A source receives its
+  // ghosts' entries in a fixed order (by destination rank, then as sent), so the result does not
+  // depend on message timing. Every array must hold the owned particles and the ghosts.
+  PetscErrorCode AddGhostsToSources(const std::vector<std::vector<double>*>& sums,
+                                    const std::vector<std::vector<double>*>& maxima);
+  // Whether a transform is a translation (periodic shifts only, or the identity of a halo copy),
+  // and the code of its inverse (each shift reversed).
+  static bool IsTranslation(int transform);
+  static int InverseTranslation(int transform);
+
   // This rank's region (RCB leaf box, inside the global box; the outermost leaves reach the
   // global box's faces) and the global box.
   const std::array<double, 3>& region_lower() const { return region_lower_; }

@@ -14,6 +14,7 @@ namespace {
 
 const char* const kAxisNames[3] = {"x", "y", "z"};
 constexpr int kGhostTag = 4242;
+constexpr int kReverseTag = 4243;
 
 }  // namespace
 
@@ -28,6 +29,7 @@ struct Domain::GhostPlan {
   std::vector<std::int32_t> ghost_transform;              // per ghost
   std::vector<std::size_t> send_offset, recv_offset;      // byte offsets, per rank
   std::vector<char> send_buffer, recv_buffer;
+  std::vector<double> reverse_send, reverse_recv;  // AddGhostsToSources
   std::vector<MPI_Request> requests;
   std::vector<std::array<double, 3>> region_lower, region_upper;  // per rank, open sides unbounded
 };
@@ -320,6 +322,78 @@ PetscErrorCode Domain::ExchangeGhosts(Particles* particles, bool build, std::uin
     for (std::size_t k = 0; k < n_ghost; ++k) {
       if (plan.ghost_transform[k] != 0) {
         TransformGhost(plan.ghost_transform[k], particles, n_owned + k, components);
+      }
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Domain::AddGhostsToSources(const std::vector<std::vector<double>*>& sums,
+                                          const std::vector<std::vector<double>*>& maxima) {
+  PetscFunctionBeginUser;
+  PetscCheck(ghost_plan_ && ghost_plan_->valid, PETSC_COMM_SELF, PETSC_ERR_ORDER,
+             "Domain::AddGhostsToSources needs a BuildGhosts after the last Redistribute");
+  GhostPlan& plan = *ghost_plan_;
+  std::vector<std::vector<double>*> fields(sums);
+  fields.insert(fields.end(), maxima.begin(), maxima.end());
+  const std::size_t n_fields = fields.size(), n_sums = sums.size();
+  for (const std::vector<double>* field : fields) {
+    PetscCheck(field->size() >= plan.n_total, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ,
+               "Domain::AddGhostsToSources: an array of %zu entries for %zu particles",
+               field->size(), plan.n_total);
+  }
+  const std::size_t n_owned = plan.n_owned;
+  // Remote ghosts go back to their ranks: the entries of the ghosts from rank r, in ghost order.
+  std::vector<std::size_t> recv_first(n_ranks_ + 1, 0);  // per rank, in reverse_recv
+  if (n_ranks_ > 1) {
+    std::vector<std::size_t> send_first(n_ranks_ + 1, 0);
+    for (int r = 0; r < n_ranks_; ++r) {
+      const bool remote = r != rank_;
+      send_first[r + 1] = send_first[r] + (remote ? plan.recv_count[r] * n_fields : 0);
+      recv_first[r + 1] = recv_first[r] + (remote ? plan.send_count[r] * n_fields : 0);
+    }
+    plan.reverse_send.resize(send_first[n_ranks_]);
+    plan.reverse_recv.resize(recv_first[n_ranks_]);
+    plan.requests.clear();
+    for (int r = 0; r < n_ranks_; ++r) {
+      if (r == rank_ || plan.send_count[r] == 0) continue;
+      plan.requests.emplace_back();
+      PetscCallMPI(MPI_Irecv(plan.reverse_recv.data() + recv_first[r],
+                             static_cast<int>(recv_first[r + 1] - recv_first[r]), MPI_DOUBLE, r,
+                             kReverseTag, *private_comm_, &plan.requests.back()));
+    }
+    for (int r = 0; r < n_ranks_; ++r) {
+      if (r == rank_ || plan.recv_count[r] == 0) continue;
+      double* message = plan.reverse_send.data() + send_first[r];
+      for (int m = 0; m < plan.recv_count[r]; ++m) {
+        const std::size_t ghost = n_owned + plan.recv_first[r] + static_cast<std::size_t>(m);
+        for (std::size_t f = 0; f < n_fields; ++f) message[m * n_fields + f] = (*fields[f])[ghost];
+      }
+      plan.requests.emplace_back();
+      PetscCallMPI(MPI_Isend(message, static_cast<int>(send_first[r + 1] - send_first[r]),
+                             MPI_DOUBLE, r, kReverseTag, *private_comm_, &plan.requests.back()));
+    }
+    PetscCallMPI(MPI_Waitall(static_cast<int>(plan.requests.size()), plan.requests.data(),
+                             MPI_STATUSES_IGNORE));
+  }
+  // Every source adds its ghosts' entries destination by destination, own images in their place.
+  std::vector<double> values(n_fields);
+  for (int d = 0; d < n_ranks_; ++d) {
+    const std::vector<std::size_t>& sources = plan.send_index[d];
+    for (std::size_t m = 0; m < sources.size(); ++m) {
+      if (!IsTranslation(plan.send_transform[d][m])) continue;
+      if (d == rank_) {
+        const std::size_t ghost = n_owned + plan.recv_first[rank_] + m;
+        for (std::size_t f = 0; f < n_fields; ++f) values[f] = (*fields[f])[ghost];
+      } else {
+        const double* message = plan.reverse_recv.data() + recv_first[d];
+        for (std::size_t f = 0; f < n_fields; ++f) values[f] = message[m * n_fields + f];
+      }
+      const std::size_t source = sources[m];
+      for (std::size_t f = 0; f < n_sums; ++f) (*fields[f])[source] += values[f];
+      for (std::size_t f = n_sums; f < n_fields; ++f) {
+        double& target = (*fields[f])[source];
+        target = values[f] > target ? values[f] : target;
       }
     }
   }

@@ -86,8 +86,6 @@ double InversePower(double inverse_h, int power) {
   return result;
 }
 
-// The pair loop over the neighbour list, specialised on kernel and dimension. Rates are
-// accumulated for owned and ghost particles (ghost entries are discarded by the caller).
 // Raw field pointers of the particle arrays: the loops read through these so that writes to
 // the rate arrays cannot alias them (the compiler keeps them in registers).
 struct FieldPointers {
@@ -119,13 +117,14 @@ struct FieldPointers {
 };
 
 // The pair loop over the neighbour list, specialised on kernel, dimension, list kind and heat
-// term. Rates are accumulated for owned and ghost particles (ghost entries are discarded by the
-// caller). The inner loop is branch free and runs as SIMD lanes (`omp simd`): pairs outside the
-// support (Verlet-skin candidates) and coincident particles get a zero gradient factor and a
-// zero mu instead of a `continue`. The neighbours of one row are distinct, so the half list's
-// updates of the j side (gather, add, scatter) cannot collide between lanes.
-// What a loop carries beyond the plain pair terms: nothing; per-particle viscosity alphas (the
-// switch); or those and the ring or shell weights with their energy correction.
+// term. Rates are accumulated for owned and ghost particles (the caller discards the ghost
+// entries, or adds them to their sources where the list holds a pair with a translated ghost in
+// one row only: ListTranslatedPairsOnce). The inner loop is branch free and runs as SIMD lanes
+// (`omp simd`): pairs outside the support (Verlet-skin candidates) and coincident particles get a
+// zero gradient factor and a zero mu instead of a `continue`. The neighbours of one row are
+// distinct, so the half list's updates of the j side (gather, add, scatter) cannot collide between
+// lanes. What a loop carries beyond the plain pair terms: nothing; per-particle viscosity alphas
+// (the switch); or those and the ring or shell weights with their energy correction.
 enum Extras : int { kNoExtras = 0, kSwitchAlphas = 1, kRingsAndShells = 2 };
 // How a pair of two materials is treated: as any pair, or by the acoustic Riemann problem between
 // them with the standard or the volume-weighted pressure term (PairForm::kInterfaceRiemann,

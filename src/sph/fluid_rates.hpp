@@ -51,7 +51,8 @@ enum class PairForm : int {
 // share beyond it). Beyond 2h both are the same. docs/theory/sph.md, "Reduced dimensions".
 enum class AxisForm : int { kCompatible = 0, kConservative = 1 };
 
-// Rates of every particle (owned and ghost; only owned entries are complete).
+// Rates of every particle: complete for the owned ones; a ghost's entries hold the j-side terms of
+// the pairs listed with it (see ListTranslatedPairsOnce for where they go).
 struct FluidRates {
   std::vector<double> ax, ay, az, density_rate, energy_rate, max_mu;
   // Working storage of the pair loops (per-particle packed records of their inputs and sums),

@@ -452,6 +452,17 @@ PetscErrorCode FluidSolver::Rebuild() {
   PetscCall(domain_.BuildGhosts(&particles_, GhostWidth(radius_factor, h_max)));
   PetscCall(StageEnd(Stage::kHaloExchange));
   BuildNeighbourList(particles_, radius_factor, true, &list_);
+  if (TranslatedPairsOnce()) {
+    std::vector<GhostKind> kinds(particles_.n_ghost());
+    for (std::size_t k = 0; k < kinds.size(); ++k) {
+      const int transform = domain_.ghost_transform(k);
+      kinds[k] = !Domain::IsTranslation(transform) ? GhostKind::kMirror
+                 : transform < Domain::InverseTranslation(transform)
+                     ? GhostKind::kTranslatedKeepsSelf
+                     : GhostKind::kTranslated;
+    }
+    ListTranslatedPairsOnce(particles_, kinds, &list_);
+  }
   build_x_.assign(particles_.x.begin(), particles_.x.begin() + particles_.n_owned);
   build_y_.assign(particles_.y.begin(), particles_.y.begin() + particles_.n_owned);
   build_z_.assign(particles_.z.begin(), particles_.z.begin() + particles_.n_owned);
@@ -507,10 +518,17 @@ PetscErrorCode FluidSolver::UpdateNeighbours() {
   PetscFunctionReturn(0);
 }
 
-void FluidSolver::ComputeSummationDensity() {
+PetscErrorCode FluidSolver::ComputeSummationDensity() {
   std::vector<double> density;
+  PetscFunctionBeginUser;
   sph::ComputeSummationDensity(particles_, active_list_, options_.kernel, &density, PairFormOf());
+  if (TranslatedPairsOnce()) {
+    PetscCall(StageBegin(Stage::kHaloExchange));
+    PetscCall(domain_.AddGhostsToSources({&density}, {}));
+    PetscCall(StageEnd(Stage::kHaloExchange));
+  }
   std::copy(density.begin(), density.begin() + particles_.n_owned, particles_.density.begin());
+  PetscFunctionReturn(0);
 }
 
 void FluidSolver::ComputeForces(Rates* rates) const {
@@ -548,13 +566,20 @@ PetscErrorCode FluidSolver::EvaluateRates(Rates* rates) {
   PetscCall(StageEnd(Stage::kNeighbourSearch));
   PetscCall(StageBegin(Stage::kForces));
   if (summation) {
-    ComputeSummationDensity();
+    PetscCall(ComputeSummationDensity());
     ComputeEquationOfState();
     PetscCall(StageBegin(Stage::kHaloExchange));
     PetscCall(domain_.RefreshGhostFields(&particles_, {"density", "pressure", "sound_speed"}));
     PetscCall(StageEnd(Stage::kHaloExchange));
   }
   ComputeForces(rates);
+  if (TranslatedPairsOnce()) {
+    PetscCall(StageBegin(Stage::kHaloExchange));
+    PetscCall(domain_.AddGhostsToSources(
+        {&rates->ax, &rates->ay, &rates->az, &rates->density_rate, &rates->energy_rate},
+        {&rates->max_mu}));
+    PetscCall(StageEnd(Stage::kHaloExchange));
+  }
   if (options_.open_pressure > 0.0) AddOpenPressure(rates);
   if (options_.sponge_width > 0.0) AddSpongeDamping(rates);
   PetscCall(StageEnd(Stage::kForces));

@@ -94,6 +94,13 @@ class FluidSolver {
   Particles& particles() { return particles_; }
   const Particles& particles() const { return particles_; }
   Domain& domain() { return domain_; }
+  const Domain& domain() const { return domain_; }
+  // Whether the lists hold a pair with a translated ghost in one row only, the other side's sums
+  // going back through the ghosts (ListTranslatedPairsOnce): in the planar geometry without
+  // -sph_open_pressure (the ring and shell terms and the outside pressure keep both rows).
+  bool TranslatedPairsOnce() const {
+    return particles_.geometry == Geometry::kPlanar && options_.open_pressure == 0.0;
+  }
   const Kernel& kernel() const { return kernel_; }
   const FluidOptions& options() const { return options_; }
   const NeighbourList& neighbour_list() const { return list_; }
@@ -149,7 +156,7 @@ class FluidSolver {
   // p, c of every owned particle from its EOS; p = F p_JWL for explosive particles.
   void ComputeEquationOfState();
   void UpdateSmoothingLengths();
-  void ComputeSummationDensity();
+  PetscErrorCode ComputeSummationDensity();  // collective
   // The number-density form is planar only: an error naming the options otherwise.
   PetscErrorCode CheckFormAndGeometry(Geometry geometry) const;
   PairForm PairFormOf() const {

@@ -159,6 +159,29 @@ void BuildNeighbourList(const Particles& particles, double radius_factor, bool h
   }
 }
 
+void ListTranslatedPairsOnce(const Particles& particles, const std::vector<GhostKind>& ghost_kind,
+                             NeighbourList* list) {
+  const std::size_t n_owned = list->n_owned();
+  const std::int64_t* id = particles.id.data();
+  std::int64_t n_kept = 0, k = 0;
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    const std::int64_t end = list->offsets[i + 1];
+    for (; k < end; ++k) {
+      const std::int32_t j = list->indices[k];
+      bool keep = static_cast<std::size_t>(j) < n_owned;
+      if (!keep) {
+        const GhostKind kind = ghost_kind[static_cast<std::size_t>(j) - n_owned];
+        keep = kind == GhostKind::kMirror || id[i] < id[j] ||
+               (id[i] == id[j] && kind == GhostKind::kTranslatedKeepsSelf);
+      }
+      list->indices[n_kept] = j;
+      n_kept += keep ? 1 : 0;
+    }
+    list->offsets[i + 1] = n_kept;
+  }
+  list->indices.resize(static_cast<std::size_t>(n_kept));
+}
+
 void CompactNeighbourList(const Particles& particles, const NeighbourList& list,
                           double radius_factor, NeighbourList* active) {
   const double* __restrict x = particles.x.data();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sph/domain.hpp"
+#include "sph/neighbour_list.hpp"
 
 namespace undex::sph {
 namespace {
@@ -512,6 +513,83 @@ TEST(Domain, OpenBoundaryRemovesParticlesIntoTheLostBudget) {
   double mass_remaining = 0.0;
   for (const Record& record : remaining) mass_remaining += record.mass;
   EXPECT_NEAR(mass_remaining + global[0], mass_total, 1e-12 * mass_total);
+}
+
+// A half list that holds each pair with a translated ghost in one row only
+// (ListTranslatedPairsOnce), with the ghosts' j-side entries added back to their sources
+// (AddGhostsToSources), gives every owned particle the pair sums and maxima of the list that
+// holds such pairs in both rows; with fewer listed pairs wherever there are translated ghosts.
+// The pair terms are (width - r) * (1 + id_j / n) and their maximum (width - r) id_j: they differ
+// by round-off only (another order of the sums; a pair's r computed from the other side of the
+// boundary, x_i - (x_k + L) for (x_i - L) - x_k). Covers halos, periodic images, a particle paired
+// with its own images (the wide case), and mirrors next to periodic images.
+TEST(Domain, TranslatedPairsOnceGiveTheSameSums) {
+  for (const Scenario& scenario : GhostScenarios()) {
+    SCOPED_TRACE(scenario.name);
+    const DomainSpec& spec = scenario.spec;
+    Domain domain;
+    ASSERT_EQ(domain.Setup(World(), spec), 0);
+    Particles particles = MakeParticles(spec, scenario.n_global, 0.0, 17);
+    ASSERT_EQ(domain.Redistribute(&particles, nullptr, true), 0);
+    ASSERT_EQ(domain.BuildGhosts(&particles, scenario.width), 0);
+    const double h = particles.smoothing_length[0], radius_factor = scenario.width / h;
+    NeighbourList both_rows, once;
+    BuildNeighbourList(particles, radius_factor, true, &both_rows);
+    once = both_rows;
+    std::vector<GhostKind> kinds(particles.n_ghost());
+    bool translated = false;
+    for (std::size_t k = 0; k < kinds.size(); ++k) {
+      const int transform = domain.ghost_transform(k);
+      translated = translated || Domain::IsTranslation(transform);
+      kinds[k] = !Domain::IsTranslation(transform) ? GhostKind::kMirror
+                 : transform < Domain::InverseTranslation(transform)
+                     ? GhostKind::kTranslatedKeepsSelf
+                     : GhostKind::kTranslated;
+    }
+    ListTranslatedPairsOnce(particles, kinds, &once);
+    // Pair sums over a list: the i side always, the j side on owned j (both rows) or on every j
+    // (once, then back to the sources).
+    auto sums = [&](const NeighbourList& list, bool j_side_on_ghosts, std::vector<double>* sum,
+                    std::vector<double>* maximum) {
+      sum->assign(particles.size(), 0.0);
+      maximum->assign(particles.size(), 0.0);
+      for (std::size_t i = 0; i < particles.n_owned; ++i) {
+        for (std::int64_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+          const std::size_t j = static_cast<std::size_t>(list.indices[k]);
+          const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j],
+                       dz = particles.z[i] - particles.z[j];
+          const double term = scenario.width - std::sqrt(dx * dx + dy * dy + dz * dz);
+          const double scale = 1.0 / scenario.n_global;
+          (*sum)[i] += term * (1.0 + scale * static_cast<double>(particles.id[j]));
+          (*maximum)[i] = std::max((*maximum)[i], term * static_cast<double>(particles.id[j]));
+          if (j < particles.n_owned || j_side_on_ghosts) {
+            (*sum)[j] += term * (1.0 + scale * static_cast<double>(particles.id[i]));
+            (*maximum)[j] = std::max((*maximum)[j], term * static_cast<double>(particles.id[i]));
+          }
+        }
+      }
+    };
+    std::vector<double> sum_both, max_both, sum_once, max_once;
+    sums(both_rows, false, &sum_both, &max_both);
+    sums(once, true, &sum_once, &max_once);
+    ASSERT_EQ(domain.AddGhostsToSources({&sum_once}, {&max_once}), 0);
+    for (std::size_t i = 0; i < particles.n_owned; ++i) {
+      ASSERT_NEAR(sum_once[i], sum_both[i], 1e-13 * std::abs(sum_both[i]) + 1e-300)
+          << "particle id " << particles.id[i];
+      ASSERT_NEAR(max_once[i], max_both[i], 1e-13 * max_both[i])
+          << "particle id " << particles.id[i];
+    }
+    long long listed[2] = {static_cast<long long>(both_rows.n_pairs()),
+                           static_cast<long long>(once.n_pairs())};
+    MPI_Allreduce(MPI_IN_PLACE, listed, 2, MPI_LONG_LONG, MPI_SUM, World());
+    int any_translated = translated ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, &any_translated, 1, MPI_INT, MPI_MAX, World());
+    if (any_translated) {
+      EXPECT_LT(listed[1], listed[0]);
+    } else {
+      EXPECT_EQ(listed[1], listed[0]);
+    }
+  }
 }
 
 // RefreshGhosts after owned particles change gives what a fresh BuildGhosts gives, in the same
