@@ -264,6 +264,16 @@ std::vector<Scenario> GhostScenarios() {
   };
 }
 
+// The scenario's domain and this rank's particles (random stream `seed`), redistributed, with
+// the ghosts within the scenario's width.
+void SetUpWithGhosts(const Scenario& scenario, std::uint64_t seed, Domain* domain,
+                     Particles* particles) {
+  ASSERT_EQ(domain->Setup(World(), scenario.spec), 0);
+  *particles = MakeParticles(scenario.spec, scenario.n_global, 0.0, seed);
+  ASSERT_EQ(domain->Redistribute(particles, nullptr, true), 0);
+  ASSERT_EQ(domain->BuildGhosts(particles, scenario.width), 0);
+}
+
 // Captures the message of the first PETSc error (instead of printing a traceback).
 PetscErrorCode CaptureError(MPI_Comm, int, const char*, const char*, PetscErrorCode error,
                             PetscErrorType, const char* message, void* context) {
@@ -415,10 +425,8 @@ TEST(Domain, GhostsMatchBruteForce) {
   for (const Scenario& scenario : GhostScenarios()) {
     SCOPED_TRACE(scenario.name);
     Domain domain;
-    ASSERT_EQ(domain.Setup(World(), scenario.spec), 0);
-    Particles particles = MakeParticles(scenario.spec, scenario.n_global, 0.0, 3);
-    ASSERT_EQ(domain.Redistribute(&particles, nullptr, true), 0);
-    ASSERT_EQ(domain.BuildGhosts(&particles, scenario.width), 0);
+    Particles particles;
+    ASSERT_NO_FATAL_FAILURE(SetUpWithGhosts(scenario, 3, &domain, &particles));
     const std::vector<Record> all_owned = GatherAll(particles, 0, particles.n_owned);
     std::vector<Record> ghosts;
     for (std::size_t g = particles.n_owned; g < particles.size(); ++g) {
@@ -438,11 +446,9 @@ TEST(Domain, NeighbourCountsAcrossRanksMatchBruteForce) {
     SCOPED_TRACE(scenario.name);
     const DomainSpec& spec = scenario.spec;
     Domain domain;
-    ASSERT_EQ(domain.Setup(World(), spec), 0);
-    Particles particles = MakeParticles(spec, scenario.n_global, 0.0, 5);
-    ASSERT_EQ(domain.Redistribute(&particles, nullptr, true), 0);
+    Particles particles;
+    ASSERT_NO_FATAL_FAILURE(SetUpWithGhosts(scenario, 5, &domain, &particles));
     const double radius = scenario.width;
-    ASSERT_EQ(domain.BuildGhosts(&particles, radius), 0);
     const std::vector<Record> all_owned = GatherAll(particles, 0, particles.n_owned);
     const auto images = AllImages(spec);
     long long total_neighbours = 0;
@@ -526,12 +532,9 @@ TEST(Domain, OpenBoundaryRemovesParticlesIntoTheLostBudget) {
 TEST(Domain, TranslatedPairsOnceGiveTheSameSums) {
   for (const Scenario& scenario : GhostScenarios()) {
     SCOPED_TRACE(scenario.name);
-    const DomainSpec& spec = scenario.spec;
     Domain domain;
-    ASSERT_EQ(domain.Setup(World(), spec), 0);
-    Particles particles = MakeParticles(spec, scenario.n_global, 0.0, 17);
-    ASSERT_EQ(domain.Redistribute(&particles, nullptr, true), 0);
-    ASSERT_EQ(domain.BuildGhosts(&particles, scenario.width), 0);
+    Particles particles;
+    ASSERT_NO_FATAL_FAILURE(SetUpWithGhosts(scenario, 17, &domain, &particles));
     const double h = particles.smoothing_length[0], radius_factor = scenario.width / h;
     NeighbourList both_rows, once;
     BuildNeighbourList(particles, radius_factor, true, &both_rows);
@@ -598,10 +601,8 @@ TEST(Domain, RefreshGhostsEqualsFreshBuild) {
   for (const Scenario& scenario : GhostScenarios()) {
     SCOPED_TRACE(scenario.name);
     Domain domain;
-    ASSERT_EQ(domain.Setup(World(), scenario.spec), 0);
-    Particles particles = MakeParticles(scenario.spec, scenario.n_global, 0.0, 13);
-    ASSERT_EQ(domain.Redistribute(&particles, nullptr, true), 0);
-    ASSERT_EQ(domain.BuildGhosts(&particles, scenario.width), 0);
+    Particles particles;
+    ASSERT_NO_FATAL_FAILURE(SetUpWithGhosts(scenario, 13, &domain, &particles));
     for (std::size_t i = 0; i < particles.n_owned; ++i) {
       particles.x[i] += 1e-9 * std::sin(1.0 * i);
       if (scenario.spec.dim > 1) particles.y[i] -= 1e-9 * std::cos(2.0 * i);
