@@ -38,6 +38,11 @@ struct DomainSpec {
   std::array<std::array<BoundaryKind, 2>, 3> boundary{};
 };
 
+// What a ghost is to ListTranslatedPairsOnce (neighbour_list.hpp): a mirror image (wall,
+// symmetry), or a translated copy of its source (a halo copy from another rank, or a periodic
+// image) by a translation T, kTranslatedKeepsSelf where T sorts before its inverse.
+enum class GhostKind : std::int8_t { kMirror = 0, kTranslated = 1, kTranslatedKeepsSelf = 2 };
+
 class RcbTree;
 
 class Domain {
@@ -79,6 +84,8 @@ class Domain {
   // depend on message timing. Every array must hold the owned particles and the ghosts.
   PetscErrorCode AddGhostsToSources(const std::vector<std::vector<double>*>& sums,
                                     const std::vector<std::vector<double>*>& maxima);
+  // The kind of every ghost of the last BuildGhosts (entry k: ghost n_owned + k).
+  std::vector<GhostKind> ghost_kinds() const;
   // Whether a transform is a translation (periodic shifts only, or the identity of a halo copy),
   // and the code of its inverse (each shift reversed).
   static bool IsTranslation(int transform);

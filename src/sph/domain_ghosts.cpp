@@ -46,6 +46,18 @@ int Domain::ghost_transform(std::size_t k) const {
   return ghost_plan_->ghost_transform[k];
 }
 
+std::vector<GhostKind> Domain::ghost_kinds() const {
+  const std::vector<std::int32_t>& transforms = ghost_plan_->ghost_transform;
+  std::vector<GhostKind> kinds(transforms.size());
+  for (std::size_t k = 0; k < kinds.size(); ++k) {
+    const int transform = transforms[k];
+    kinds[k] = !IsTranslation(transform)                   ? GhostKind::kMirror
+               : transform < InverseTranslation(transform) ? GhostKind::kTranslatedKeepsSelf
+                                                           : GhostKind::kTranslated;
+  }
+  return kinds;
+}
+
 PetscErrorCode Domain::BuildGhosts(Particles* particles, double width) {
   PetscFunctionBeginUser;
   PetscCheck(comm_ != MPI_COMM_NULL, PETSC_COMM_SELF, PETSC_ERR_ORDER,

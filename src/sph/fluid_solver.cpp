@@ -452,17 +452,7 @@ PetscErrorCode FluidSolver::Rebuild() {
   PetscCall(domain_.BuildGhosts(&particles_, GhostWidth(radius_factor, h_max)));
   PetscCall(StageEnd(Stage::kHaloExchange));
   BuildNeighbourList(particles_, radius_factor, true, &list_);
-  if (TranslatedPairsOnce()) {
-    std::vector<GhostKind> kinds(particles_.n_ghost());
-    for (std::size_t k = 0; k < kinds.size(); ++k) {
-      const int transform = domain_.ghost_transform(k);
-      kinds[k] = !Domain::IsTranslation(transform) ? GhostKind::kMirror
-                 : transform < Domain::InverseTranslation(transform)
-                     ? GhostKind::kTranslatedKeepsSelf
-                     : GhostKind::kTranslated;
-    }
-    ListTranslatedPairsOnce(particles_, kinds, &list_);
-  }
+  if (TranslatedPairsOnce()) ListTranslatedPairsOnce(particles_, domain_.ghost_kinds(), &list_);
   build_x_.assign(particles_.x.begin(), particles_.x.begin() + particles_.n_owned);
   build_y_.assign(particles_.y.begin(), particles_.y.begin() + particles_.n_owned);
   build_z_.assign(particles_.z.begin(), particles_.z.begin() + particles_.n_owned);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sph/domain.hpp"
 #include "sph/kernels.hpp"
 #include "sph/particles.hpp"
 
@@ -41,19 +42,14 @@ void BuildCellGrid(const Particles& particles, double cell_size, CellGrid* grid)
 void BuildNeighbourList(const Particles& particles, double radius_factor, bool half,
                         NeighbourList* list);
 
-// What each ghost is to ListTranslatedPairsOnce: a mirror image (wall, symmetry), or a translated
-// copy of its source (a halo copy from another rank, or a periodic image) by a translation T,
-// with kTranslatedKeepsSelf where T sorts before its inverse (see there).
-enum class GhostKind : std::int8_t { kMirror = 0, kTranslated = 1, kTranslatedKeepsSelf = 2 };
-
 // Leaves each pair of a translated ghost in one row of a half list only. A translated copy g of
 // particle k pairs i with k, and k's row (on this rank or on k's) then also holds the copy of i
 // (the same pair, the same distance up to round-off): of the two, the row of the lower id keeps
 // it; a particle paired with its own image keeps the pair with the translation that sorts first
 // (T < T^-1). The j-side sums of the pair loops in the ghost entries must then go back to the
 // sources (Domain::AddGhostsToSources). Pairs with mirror ghosts stay in every row (a mirror
-// image stands for the wall, which returns nothing). ghost_kind[k]: ghost n_owned + k. Not
-// collective; the rows keep their order.
+// image stands for the wall, which returns nothing). ghost_kind[k]: ghost n_owned + k
+// (Domain::ghost_kinds). Not collective; the rows keep their order.
 void ListTranslatedPairsOnce(const Particles& particles, const std::vector<GhostKind>& ghost_kind,
                              NeighbourList* list);
 

@@ -539,16 +539,9 @@ TEST(Domain, TranslatedPairsOnceGiveTheSameSums) {
     NeighbourList both_rows, once;
     BuildNeighbourList(particles, radius_factor, true, &both_rows);
     once = both_rows;
-    std::vector<GhostKind> kinds(particles.n_ghost());
-    bool translated = false;
-    for (std::size_t k = 0; k < kinds.size(); ++k) {
-      const int transform = domain.ghost_transform(k);
-      translated = translated || Domain::IsTranslation(transform);
-      kinds[k] = !Domain::IsTranslation(transform) ? GhostKind::kMirror
-                 : transform < Domain::InverseTranslation(transform)
-                     ? GhostKind::kTranslatedKeepsSelf
-                     : GhostKind::kTranslated;
-    }
+    const std::vector<GhostKind> kinds = domain.ghost_kinds();
+    const bool translated = std::any_of(kinds.begin(), kinds.end(),
+                                        [](GhostKind kind) { return kind != GhostKind::kMirror; });
     ListTranslatedPairsOnce(particles, kinds, &once);
     // Pair sums over a list: the i side always, the j side on owned j (both rows) or on every j
     // (once, then back to the sources).
