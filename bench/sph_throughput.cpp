@@ -23,11 +23,15 @@ namespace {
 // Pairs (i, j), i owned, closer than the kernel support 2 hbar: the interactions that matter
 // (the neighbour list also holds the Verlet-skin pairs). Counted once per owned particle: a pair
 // of two owned particles, or of i and a translated ghost when the list holds such a pair in one
-// row only (FluidSolver::TranslatedPairsOnce), counts for both sides.
+// row only (FluidSolver::TranslatedPairsOnce; otherwise every ghost counts as one side), counts
+// for both sides.
 long CountInteractingNeighbours(const undex::sph::FluidSolver& solver) {
   const undex::sph::Particles& p = solver.particles();
   const undex::sph::NeighbourList& list = solver.neighbour_list();
-  const bool once = solver.TranslatedPairsOnce();
+  const std::vector<undex::sph::GhostKind> kinds =
+      solver.TranslatedPairsOnce()
+          ? solver.domain().ghost_kinds()
+          : std::vector<undex::sph::GhostKind>(p.n_ghost(), undex::sph::GhostKind::kMirror);
   long count = 0;
   for (std::size_t i = 0; i < list.n_owned(); ++i) {
     for (std::int64_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
@@ -35,8 +39,7 @@ long CountInteractingNeighbours(const undex::sph::FluidSolver& solver) {
       const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
       const double support = p.smoothing_length[i] + p.smoothing_length[j];  // 2 hbar
       const bool both_sides =
-          j < p.n_owned || (once && undex::sph::Domain::IsTranslation(
-                                        solver.domain().ghost_transform(j - p.n_owned)));
+          j < p.n_owned || kinds[j - p.n_owned] != undex::sph::GhostKind::kMirror;
       if (dx * dx + dy * dy + dz * dz < support * support) count += both_sides ? 2 : 1;
     }
   }
