@@ -2,7 +2,8 @@
 # Alternating side-by-side runs of undex's SPH throughput benchmark and LAMMPS's SPH package on
 # the same 64,000-particle periodic box (docs/performance.md): each round runs every given
 # sph_throughput binary (continuity and summation, 1 and 2 ranks), then LAMMPS (1 and 2 ranks),
-# and prints one line per run in M particle-steps/s.
+# and prints one line per run in M particle-steps/s. UNDEX_OPTIONS (e.g. "-sph_precision mixed")
+# is added to every undex run.
 #   bench/compare_lammps.sh ROUNDS LMP_BINARY SPH_THROUGHPUT [SPH_THROUGHPUT ...]
 set -euo pipefail
 if [ "$#" -lt 3 ]; then
@@ -14,7 +15,8 @@ shift 2
 input="$(cd "$(dirname "$0")" && pwd)/lammps/in.sph_box"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # The benchmark's third line holds the rate; its fifth line ends with cpu/wall.
-undex_rate() { "$@" -bench_n 40 -bench_steps 40 2>&1 | awk 'NR==3{rate=$3} NR==5{cpu=$NF} END{print rate, "cpu/wall", cpu}'; }
+read -r -a undex_options <<<"${UNDEX_OPTIONS:-}"
+undex_rate() { "$@" -bench_n 40 -bench_steps 40 "${undex_options[@]}" 2>&1 | awk 'NR==3{rate=$3} NR==5{cpu=$NF} END{print rate, "cpu/wall", cpu}'; }
 # LAMMPS: 64,000 particles x 100 steps over the second "Loop time".
 lammps_rate() { "$@" -in "$input" -log none 2>&1 | awk '/Loop time/{t=$4} END{printf "%.3f\n", 6.4/t}'; }
 for round in $(seq "$rounds"); do

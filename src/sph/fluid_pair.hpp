@@ -30,14 +30,17 @@ struct ViscosityParameters {
   double decay = 0.2;
 };
 
-// One side of the pair: the particle's own state.
-struct PairParticle {
-  double mass, density, pressure, sound_speed, energy;
-  double pressure_term;       // p / rho^2 (precomputed once per particle by the loops)
-  double volume;              // m / rho (likewise)
-  double alpha = 0.0;         // the particle's viscosity alpha_i (kExtended)
-  double inverse_mass = 0.0;  // 1 / m (kVolume)
+// One side of the pair: the particle's own state, in the loop's arithmetic type T (double, or
+// float in the mixed-precision loop, fluid_rates.hpp FluidPrecision).
+template <class T>
+struct PairParticleOf {
+  T mass, density, pressure, sound_speed, energy;
+  T pressure_term;     // p / rho^2 (precomputed once per particle by the loops)
+  T volume;            // m / rho (likewise)
+  T alpha = 0;         // the particle's viscosity alpha_i (kExtended)
+  T inverse_mass = 0;  // 1 / m (kVolume)
 };
+using PairParticle = PairParticleOf<double>;
 
 inline PairParticle MakePairParticle(double mass, double density, double pressure,
                                      double sound_speed, double energy) {
@@ -45,18 +48,20 @@ inline PairParticle MakePairParticle(double mass, double density, double pressur
           mass / density};
 }
 
-struct PairRates {
+template <class T>
+struct PairRatesOf {
   // a_i += -m_j * force_factor * grad_i W, a_j += +m_i * force_factor * grad_i W
-  double force_factor;
-  double viscous;         // Pi_ij
-  double energy_rate_i;   // de_i/dt contribution
-  double energy_rate_j;   // de_j/dt contribution
-  double density_rate_i;  // drho_i/dt contribution (continuity)
-  double density_rate_j;  // drho_j/dt contribution
-  double mu;              // |mu_ij| of the viscosity (0 for receding pairs), for the time step
-  double pressure_i;      // the pressure terms used: p / rho^2 of each side (kVolume: the
-  double pressure_j;      // p V^2 / (m_i m_j) that stands for it)
+  T force_factor;
+  T viscous;         // Pi_ij
+  T energy_rate_i;   // de_i/dt contribution
+  T energy_rate_j;   // de_j/dt contribution
+  T density_rate_i;  // drho_i/dt contribution (continuity)
+  T density_rate_j;  // drho_j/dt contribution
+  T mu;              // |mu_ij| of the viscosity (0 for receding pairs), for the time step
+  T pressure_i;      // the pressure terms used: p / rho^2 of each side (kVolume: the
+  T pressure_j;      // p V^2 / (m_i m_j) that stands for it)
 };
+using PairRates = PairRatesOf<double>;
 
 // dx = x_i - x_j, dv = v_i - v_j, grad_i W_ij = gradient_factor * dx (see kernels.hpp).
 // Branch free (the viscosity uses min(v_ij.x_ij, 0), which is zero for receding pairs) so that
@@ -76,28 +81,31 @@ inline double ViscosityDenominator(double r2, double hbar, double rho_bar,
 // number-density form of Hu & Adams (2006), a_i += -(p_i V_i^2 + p_j V_j^2) grad_i W / m_i:
 // written as the standard form's m_j (...) with p_i V_i^2 / (m_i m_j) for p_i / rho_i^2, which
 // also gives the matching de_i/dt = (p_i V_i^2 / m_i) v_ij . grad_i W (fluid_rates.hpp, PairForm).
-template <bool kHeat, bool kExtended = false, bool kVolume = false>
-inline PairRates FluidPairRatesOf(const PairParticle& pi, const PairParticle& pj, double r2,
-                                  double v_dot_x, double hbar, double gradient_factor,
-                                  double inverse_denominator,
-                                  const ViscosityParameters& viscosity) {
-  const double v_dot_grad = gradient_factor * v_dot_x;      // v_ij . grad_i W_ij
-  const double approach = (v_dot_x < 0.0 ? v_dot_x : 0.0);  // v_ij . x_ij if approaching, else 0
-  const double c_bar = 0.5 * (pi.sound_speed + pj.sound_speed);
-  const double rho_bar = 0.5 * (pi.density + pj.density);
-  const double smoothing_term = r2 + viscosity.epsilon * hbar * hbar;
-  const double mu = hbar * approach * rho_bar * inverse_denominator;  // hbar v.x / (r^2+eps h^2)
-  const double inverse_rho_bar = smoothing_term * inverse_denominator;
-  const double alpha = kExtended ? 0.5 * (pi.alpha + pj.alpha) : viscosity.alpha;
-  const double pi_ij = (-alpha * c_bar * mu + viscosity.beta * mu * mu) * inverse_rho_bar;
-  const double pair_scale = kVolume ? pi.inverse_mass * pj.inverse_mass : 1.0;
-  const double pressure_i = kVolume ? pi.pressure_term * pair_scale : pi.pressure_term;
-  const double pressure_j = kVolume ? pj.pressure_term * pair_scale : pj.pressure_term;
-  PairRates rates;
+// T is the arithmetic type (the viscosity parameters are rounded to it); with double the
+// constants are exact and the results those of the double expressions.
+template <bool kHeat, bool kExtended = false, bool kVolume = false, class T = double>
+inline PairRatesOf<T> FluidPairRatesOf(const PairParticleOf<T>& pi, const PairParticleOf<T>& pj,
+                                       T r2, T v_dot_x, T hbar, T gradient_factor,
+                                       T inverse_denominator,
+                                       const ViscosityParameters& viscosity) {
+  const T half = T(0.5);
+  const T v_dot_grad = gradient_factor * v_dot_x;        // v_ij . grad_i W_ij
+  const T approach = (v_dot_x < T(0) ? v_dot_x : T(0));  // v_ij . x_ij if approaching, else 0
+  const T c_bar = half * (pi.sound_speed + pj.sound_speed);
+  const T rho_bar = half * (pi.density + pj.density);
+  const T smoothing_term = r2 + T(viscosity.epsilon) * hbar * hbar;
+  const T mu = hbar * approach * rho_bar * inverse_denominator;  // hbar v.x / (r^2+eps h^2)
+  const T inverse_rho_bar = smoothing_term * inverse_denominator;
+  const T alpha = kExtended ? half * (pi.alpha + pj.alpha) : T(viscosity.alpha);
+  const T pi_ij = (-alpha * c_bar * mu + T(viscosity.beta) * mu * mu) * inverse_rho_bar;
+  const T pair_scale = kVolume ? pi.inverse_mass * pj.inverse_mass : T(1);
+  const T pressure_i = kVolume ? pi.pressure_term * pair_scale : pi.pressure_term;
+  const T pressure_j = kVolume ? pj.pressure_term * pair_scale : pj.pressure_term;
+  PairRatesOf<T> rates;
   rates.viscous = pi_ij;
   rates.force_factor = pressure_i + pressure_j + pi_ij;
-  rates.energy_rate_i = pj.mass * (pressure_i + 0.5 * pi_ij) * v_dot_grad;
-  rates.energy_rate_j = pi.mass * (pressure_j + 0.5 * pi_ij) * v_dot_grad;
+  rates.energy_rate_i = pj.mass * (pressure_i + half * pi_ij) * v_dot_grad;
+  rates.energy_rate_j = pi.mass * (pressure_j + half * pi_ij) * v_dot_grad;
   rates.density_rate_i = pi.density * pj.volume * v_dot_grad;
   rates.density_rate_j = pj.density * pi.volume * v_dot_grad;
   rates.mu = -mu;  // mu <= 0
@@ -106,9 +114,9 @@ inline PairRates FluidPairRatesOf(const PairParticle& pi, const PairParticle& pj
   if constexpr (kHeat) {
     // du_i/dt += m_j alpha_u v_sig (u_i - u_j) / rhobar * (xhat . grad_i W), with
     // v_sig = sqrt(|p_i - p_j| / rhobar); xhat . grad_i W = gradient_factor * r <= 0.
-    const double signal = std::sqrt(std::abs(pi.pressure - pj.pressure) * inverse_rho_bar);
-    const double conduction = viscosity.heat * signal * (pi.energy - pj.energy) * inverse_rho_bar *
-                              gradient_factor * std::sqrt(r2);
+    const T signal = std::sqrt(std::abs(pi.pressure - pj.pressure) * inverse_rho_bar);
+    const T conduction = T(viscosity.heat) * signal * (pi.energy - pj.energy) * inverse_rho_bar *
+                         gradient_factor * std::sqrt(r2);
     rates.energy_rate_i += pj.mass * conduction;
     rates.energy_rate_j -= pi.mass * conduction;
   }

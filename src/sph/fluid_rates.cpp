@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "sph/row_staging.hpp"
 
@@ -80,10 +81,46 @@ constexpr bool SumsInRecords(bool half_list) {
   return half_list && !kSimdGatherScatter;
 }
 
-double InversePower(double inverse_h, int power) {
-  double result = 1.0;
+template <class T>
+T InversePower(T inverse_h, int power) {
+  T result = 1;
   for (int k = 0; k < power; ++k) result *= inverse_h;
   return result;
+}
+
+// Coincident particles exert no force on each other (x_ij = 0). Everything is computed for
+// every lane and selected afterwards (no operation depends on a condition), which is what lets
+// the compiler vectorise the loops.
+template <class T>
+[[gnu::always_inline]] inline bool InsideSupport(T r2, T hbar) {
+  const T support2 = T(kKernelSupport * kKernelSupport);
+  return (r2 < support2 * hbar * hbar) & (r2 > T(0));
+}
+
+// The kernel gradient factor of a pair, 1/D of its viscosity and 1/(hbar r), from one division:
+// 1/(hbar r D) gives 1/(hbar r), hence 1/hbar and 1/q, and 1/D (D = ViscosityDenominator > 0;
+// r = hbar stands in for a coincident pair, whose result is masked). T: the loop's arithmetic.
+template <class T>
+struct PairGeometry {
+  T gradient_factor, inverse_denominator, inverse, r;
+};
+// (Forced inline: the SIMD pair loops vectorise only what is inlined into them, and GCC's
+// inliner declines this call in the larger instantiations.)
+template <KernelType kType, int kDim, class T>
+[[gnu::always_inline]] inline PairGeometry<T> PairGeometryOf(T r2, T hbar, bool inside, T density_i,
+                                                             T density_j, T sigma, T epsilon) {
+  const T hbar2 = hbar * hbar;
+  const T r2_safe = inside ? r2 : hbar2;
+  const T r = std::sqrt(r2_safe);
+  const T rho_bar = T(0.5) * (density_i + density_j);
+  const T denominator = (r2 + epsilon * hbar * hbar) * rho_bar;  // ViscosityDenominator
+  const T inverse_all = r * (T(1) / (hbar * r2_safe * denominator));
+  const T inverse = denominator * inverse_all;
+  const T inverse_h = r * inverse;
+  const T q = r * inverse_h;
+  const T kernel_factor = sigma * InversePower(inverse_h, kDim + 2) *
+                          KernelShapeDerivativeOverQ<kType>(q, hbar2 * inverse, kDim);
+  return PairGeometry<T>{inside ? kernel_factor : T(0), hbar * r * inverse_all, inverse, r};
 }
 
 // Raw field pointers of the particle arrays: the loops read through these so that writes to
@@ -144,7 +181,6 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   double* __restrict energy_rate = rates_out->energy_rate.data();
   double* __restrict max_mu = rates_out->max_mu.data();
   const double sigma = KernelNormalisation(kType, kDim);
-  const double support2 = kKernelSupport * kKernelSupport;
   const std::size_t n_owned = list.n_owned();
   const std::int64_t* __restrict offsets = list.offsets.data();
   const std::int32_t* __restrict indices = list.indices.data();
@@ -271,32 +307,11 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   double* __restrict deferred_radial = deferred_rows[kWeighted ? 7 : 0];
   double* __restrict deferred_correction_x = deferred_rows[kWeighted ? 8 : 0];
   double* __restrict deferred_correction_y = deferred_rows[kWeighted ? 9 : 0];
-  // Coincident particles exert no force on each other (x_ij = 0). Everything is computed for
-  // every lane and selected afterwards (no operation depends on a condition), which is what lets
-  // the compiler vectorise the loops.
-  auto Inside = [support2](double r2, double hbar) {
-    return (r2 < support2 * hbar * hbar) & (r2 > 0.0);
-  };
-  // The kernel gradient factor of a pair, 1/D of its viscosity and 1/(hbar r), from one division:
-  // 1/(hbar r D) gives 1/(hbar r), hence 1/hbar and 1/q, and 1/D (D = ViscosityDenominator > 0;
-  // r = hbar stands in for a coincident pair, whose result is masked).
-  struct PairGeometry {
-    double gradient_factor, inverse_denominator, inverse, r;
-  };
+  auto Inside = [](double r2, double hbar) { return InsideSupport(r2, hbar); };
   auto GeometryOf = [sigma, &viscosity](double r2, double hbar, bool inside, double density_i,
                                         double density_j) {
-    const double hbar2 = hbar * hbar;
-    const double r2_safe = inside ? r2 : hbar2;
-    const double r = std::sqrt(r2_safe);
-    const double rho_bar = 0.5 * (density_i + density_j);
-    const double denominator = ViscosityDenominator(r2, hbar, rho_bar, viscosity);
-    const double inverse_all = r * (1.0 / (hbar * r2_safe * denominator));
-    const double inverse = denominator * inverse_all;
-    const double inverse_h = r * inverse;
-    const double q = r * inverse_h;
-    const double kernel_factor = sigma * InversePower(inverse_h, kDim + 2) *
-                                 KernelShapeDerivativeOverQ<kType>(q, hbar2 * inverse, kDim);
-    return PairGeometry{inside ? kernel_factor : 0.0, hbar * r * inverse_all, inverse, r};
+    return PairGeometryOf<kType, kDim>(r2, hbar, inside, density_i, density_j, sigma,
+                                       viscosity.epsilon);
   };
   for (std::size_t i = 0; i < n_owned; ++i) {
     const PairParticle particle_i = particle_at(i);
@@ -325,7 +340,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
         const double dx = xi - staged_x[slot], dy = yi - staged_y[slot], dz = zi - staged_z[slot];
         const double r2 = dx * dx + dy * dy + dz * dz;
         const double hbar = 0.5 * (hi + staged_h[slot]);
-        const PairGeometry geometry =
+        const PairGeometry<double> geometry =
             GeometryOf(r2, hbar, Inside(r2, hbar), particle_i.density, staged_density[slot]);
         staged_gradient_factor[slot] = geometry.gradient_factor;
         staged_inverse_denominator[slot] = geometry.inverse_denominator;
@@ -352,11 +367,11 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
                                     kStage ? staged_volume[slot] : volume[j],
                                     kExtended ? alpha[j] : 0.0,
                                     kVolume ? inverse_mass[j] : 0.0};
-      const PairGeometry geometry =
-          kStage
-              ? PairGeometry{staged_gradient_factor[slot], staged_inverse_denominator[slot],
-                             staged_inverse[slot], kInterface != kPlainPairs ? staged_r[slot] : 0.0}
-              : GeometryOf(r2, hbar, inside, particle_i.density, particle_j.density);
+      const PairGeometry<double> geometry =
+          kStage ? PairGeometry<double>{staged_gradient_factor[slot],
+                                        staged_inverse_denominator[slot], staged_inverse[slot],
+                                        kInterface != kPlainPairs ? staged_r[slot] : 0.0}
+                 : GeometryOf(r2, hbar, inside, particle_i.density, particle_j.density);
       const double gradient_factor = geometry.gradient_factor;
       const double inverse_denominator = geometry.inverse_denominator;
       const double inverse = geometry.inverse;
@@ -533,6 +548,163 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   }
 }
 
+// The mixed-precision loop (FluidPrecision::kMixed): the standard pair terms of the planar
+// geometry over a half list, as FluidRatesLoop computes them (the same functions, instantiated
+// for float), with the pair arithmetic and every sum in single precision: per-particle float
+// records of the inputs (positions relative to the centre of the particles' bounding box, so
+// that their rounding is relative to the extent of this rank's particles, not to the origin),
+// rows staged eight neighbours at a time, eight SIMD lanes per pass, and float records of the
+// sums, converted to the double rate arrays at the end. The state, the integration and the
+// neighbour search stay in double. A pair's terms still act on both sides with opposite signs,
+// but the two sides round their sums separately, so momentum and energy are conserved to float
+// round-off of the sums, not to double round-off (docs/theory/sph.md, "Mixed precision").
+template <KernelType kType, int kDim>
+void MixedPrecisionRatesLoop(const Particles& particles, const NeighbourList& list,
+                             const ViscosityParameters& viscosity, FluidRates* rates_out) {
+  const FieldPointers p(particles);
+  const std::size_t n = particles.size();
+  const std::size_t n_owned = list.n_owned();
+  const std::int64_t* __restrict offsets = list.offsets.data();
+  const std::int32_t* __restrict indices = list.indices.data();
+  double centre[3] = {0.0, 0.0, 0.0};
+  const double* coordinates[3] = {p.x, p.y, p.z};
+  for (int axis = 0; axis < 3 && n > 0; ++axis) {
+    const double* __restrict coordinate = coordinates[axis];
+    double low = coordinate[0], high = coordinate[0];
+#pragma omp simd reduction(min : low) reduction(max : high)
+    for (std::size_t i = 0; i < n; ++i) {
+      low = coordinate[i] < low ? coordinate[i] : low;
+      high = coordinate[i] > high ? coordinate[i] : high;
+    }
+    centre[axis] = 0.5 * (low + high);
+  }
+  // The records: x, y, z (from the centre), h, vx, vy, vz, m | rho, c, p / rho^2, m / rho.
+  constexpr int kInputs = 12;
+  std::vector<double> pressure_terms(n), volumes(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    pressure_terms[i] = p.pressure[i] / (p.density[i] * p.density[i]);
+    volumes[i] = p.mass[i] / p.density[i];
+  }
+  PackedRecords<2, float> records(n, &rates_out->single_inputs, false);
+  const double* fields[kInputs] = {p.x,
+                                   p.y,
+                                   p.z,
+                                   p.h,
+                                   p.vx,
+                                   p.vy,
+                                   p.vz,
+                                   p.mass,
+                                   p.density,
+                                   p.sound_speed,
+                                   pressure_terms.data(),
+                                   volumes.data()};
+  const double shifts[kInputs] = {centre[0], centre[1], centre[2], 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  PackRecords(fields, shifts, n, kInputs, &records);
+  // The sums: acceleration, density rate, energy rate, mu.
+  constexpr int kSums = 6;
+  constexpr int kMuField = 5;
+  PackedRecords<1, float> sums(n, &rates_out->single_sums, true);
+  RowBuffersOf<float> staging(list.offsets, kInputs + 3);
+  RowBuffersOf<float> deferred(list.offsets, kSums);
+  std::vector<std::int32_t> row_index(staging.stride());
+  float* staged_rows[kInputs];
+  for (int field = 0; field < kInputs; ++field) staged_rows[field] = staging.field(field);
+  float* deferred_rows[kSums];
+  for (int field = 0; field < kSums; ++field) deferred_rows[field] = deferred.field(field);
+  const float* __restrict staged_x = staged_rows[0];
+  const float* __restrict staged_y = staged_rows[1];
+  const float* __restrict staged_z = staged_rows[2];
+  const float* __restrict staged_h = staged_rows[3];
+  const float* __restrict staged_vx = staged_rows[4];
+  const float* __restrict staged_vy = staged_rows[5];
+  const float* __restrict staged_vz = staged_rows[6];
+  const float* __restrict staged_mass = staged_rows[7];
+  const float* __restrict staged_density = staged_rows[8];
+  const float* __restrict staged_sound_speed = staged_rows[9];
+  const float* __restrict staged_pressure_term = staged_rows[10];
+  const float* __restrict staged_volume = staged_rows[11];
+  float* __restrict staged_gradient_factor = staging.field(kInputs);
+  float* __restrict staged_inverse_denominator = staging.field(kInputs + 1);
+  float* __restrict staged_r2 = staging.field(kInputs + 2);
+  float* __restrict deferred_ax = deferred_rows[0];
+  float* __restrict deferred_ay = deferred_rows[1];
+  float* __restrict deferred_az = deferred_rows[2];
+  float* __restrict deferred_density = deferred_rows[3];
+  float* __restrict deferred_energy = deferred_rows[4];
+  float* __restrict deferred_mu = deferred_rows[kMuField];
+  const float sigma = static_cast<float>(KernelNormalisation(kType, kDim));
+  const float epsilon = static_cast<float>(viscosity.epsilon);
+  for (std::size_t i = 0; i < n_owned; ++i) {
+    const float* record_i = records.record(i);
+    const PairParticleOf<float> particle_i{record_i[7], record_i[8],  0.0f,        record_i[9],
+                                           0.0f,        record_i[10], record_i[11]};
+    const float xi = record_i[0], yi = record_i[1], zi = record_i[2], hi = record_i[3];
+    const float vxi = record_i[4], vyi = record_i[5], vzi = record_i[6];
+    float* __restrict sums_i = sums.record(i);
+    float acc_x = 0.0f, acc_y = 0.0f, acc_z = 0.0f, drho_i = 0.0f, de_i = 0.0f;
+    float mu_i = sums_i[kMuField];
+    const std::int64_t row_begin = offsets[i], row_end = offsets[i + 1];
+    const std::int64_t n_row = row_end - row_begin;
+    const std::int64_t n_loop = (n_row + 7) / 8 * 8;  // padded with i (exact zeros, as above)
+    std::copy(indices + row_begin, indices + row_end, row_index.data());
+    std::fill(row_index.data() + n_row, row_index.data() + n_loop, static_cast<std::int32_t>(i));
+    StageRow(records, row_index.data(), n_loop, kInputs, staged_rows);
+#pragma omp simd
+    for (std::int64_t slot = 0; slot < n_loop; ++slot) {
+      const float dx = xi - staged_x[slot], dy = yi - staged_y[slot], dz = zi - staged_z[slot];
+      const float r2 = dx * dx + dy * dy + dz * dz;
+      const float hbar = 0.5f * (hi + staged_h[slot]);
+      const PairGeometry<float> geometry =
+          PairGeometryOf<kType, kDim>(r2, hbar, InsideSupport(r2, hbar), particle_i.density,
+                                      staged_density[slot], sigma, epsilon);
+      staged_gradient_factor[slot] = geometry.gradient_factor;
+      staged_inverse_denominator[slot] = geometry.inverse_denominator;
+      staged_r2[slot] = r2;
+    }
+#pragma omp simd reduction(+ : acc_x, acc_y, acc_z, drho_i, de_i) reduction(max : mu_i)
+    for (std::int64_t slot = 0; slot < n_loop; ++slot) {
+      const float dx = xi - staged_x[slot], dy = yi - staged_y[slot], dz = zi - staged_z[slot];
+      const float r2 = staged_r2[slot];
+      const float hbar = 0.5f * (hi + staged_h[slot]);
+      const PairParticleOf<float> particle_j{
+          staged_mass[slot],          staged_density[slot], 0.0f, staged_sound_speed[slot], 0.0f,
+          staged_pressure_term[slot], staged_volume[slot]};
+      const float gradient_factor = staged_gradient_factor[slot];
+      const float v_dot_x = (vxi - staged_vx[slot]) * dx + (vyi - staged_vy[slot]) * dy +
+                            (vzi - staged_vz[slot]) * dz;
+      const PairRatesOf<float> rates = FluidPairRatesOf<false, false, false, float>(
+          particle_i, particle_j, r2, v_dot_x, hbar, gradient_factor,
+          staged_inverse_denominator[slot], viscosity);
+      const float mu = gradient_factor != 0.0f ? rates.mu : 0.0f;  // (inside the support)
+      const float force_i = -particle_j.mass * rates.force_factor * gradient_factor;
+      acc_x += force_i * dx;
+      acc_y += force_i * dy;
+      acc_z += force_i * dz;
+      drho_i += rates.density_rate_i;
+      de_i += rates.energy_rate_i;
+      mu_i = mu > mu_i ? mu : mu_i;
+      const float force_j = particle_i.mass * rates.force_factor * gradient_factor;
+      deferred_ax[slot] = force_j * dx;
+      deferred_ay[slot] = force_j * dy;
+      deferred_az[slot] = force_j * dz;
+      deferred_density[slot] = rates.density_rate_j;
+      deferred_energy[slot] = rates.energy_rate_j;
+      deferred_mu[slot] = mu;
+    }
+    AddRowToRecords(row_index.data(), n_loop, deferred_rows, kSums, kMuField, &sums);
+    sums_i[0] += acc_x;
+    sums_i[1] += acc_y;
+    sums_i[2] += acc_z;
+    sums_i[3] += drho_i;
+    sums_i[4] += de_i;
+    sums_i[kMuField] = mu_i;
+  }
+  double* outputs[kSums] = {rates_out->ax.data(),          rates_out->ay.data(),
+                            rates_out->az.data(),          rates_out->density_rate.data(),
+                            rates_out->energy_rate.data(), rates_out->max_mu.data()};
+  UnpackRecords(sums, n, kSums, outputs);
+}
+
 // The loop with the extras the state needs: ring or shell weights in the axisymmetric and
 // spherical forms (1D and 2D only), switch alphas with -sph_av_switch, else none.
 template <KernelType kType, int kDim, bool kHalf, bool kHeat, bool kVolume, int kInterface>
@@ -676,10 +848,44 @@ void SummationDensityForForm(const Particles& particles, const NeighbourList& li
 
 }  // namespace
 
+bool MixedPrecisionApplies(const Particles& particles, const NeighbourList& list,
+                           const ViscosityParameters& viscosity, PairForm form) {
+  return list.half && particles.geometry == Geometry::kPlanar && form == PairForm::kStandard &&
+         !(viscosity.heat > 0.0) && !viscosity.use_switch;
+}
+
 void ComputeFluidRates(const Particles& particles, const NeighbourList& list, KernelType kernel,
                        const ViscosityParameters& viscosity, FluidRates* rates, PairForm form,
-                       AxisForm axis_form) {
+                       AxisForm axis_form, FluidPrecision precision) {
   const std::size_t n = particles.size();
+  if (precision == FluidPrecision::kMixed) {
+    if (!MixedPrecisionApplies(particles, list, viscosity, form)) {
+      throw std::invalid_argument(
+          "ComputeFluidRates: the mixed-precision loop needs a half list, the planar geometry, "
+          "the standard pair form, no artificial heat and no viscosity switch");
+    }
+    for (auto* field : {&rates->ax, &rates->ay, &rates->az, &rates->density_rate,
+                        &rates->energy_rate, &rates->max_mu}) {
+      field->resize(n);
+    }
+    const int dim = particles.dim;
+    if (kernel == KernelType::kCubicSpline) {
+      if (dim == 1)
+        MixedPrecisionRatesLoop<KernelType::kCubicSpline, 1>(particles, list, viscosity, rates);
+      if (dim == 2)
+        MixedPrecisionRatesLoop<KernelType::kCubicSpline, 2>(particles, list, viscosity, rates);
+      if (dim == 3)
+        MixedPrecisionRatesLoop<KernelType::kCubicSpline, 3>(particles, list, viscosity, rates);
+    } else {
+      if (dim == 1)
+        MixedPrecisionRatesLoop<KernelType::kWendlandC2, 1>(particles, list, viscosity, rates);
+      if (dim == 2)
+        MixedPrecisionRatesLoop<KernelType::kWendlandC2, 2>(particles, list, viscosity, rates);
+      if (dim == 3)
+        MixedPrecisionRatesLoop<KernelType::kWendlandC2, 3>(particles, list, viscosity, rates);
+    }
+    return;
+  }
   const bool written_whole = SumsInRecords(list.half);
   for (auto* field : {&rates->ax, &rates->ay, &rates->az, &rates->density_rate, &rates->energy_rate,
                       &rates->max_mu}) {

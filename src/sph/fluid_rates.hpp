@@ -51,6 +51,15 @@ enum class PairForm : int {
 // share beyond it). Beyond 2h both are the same. docs/theory/sph.md, "Reduced dimensions".
 enum class AxisForm : int { kCompatible = 0, kConservative = 1 };
 
+// The arithmetic of the pair loop. kDouble: everything in double. kMixed: the pair terms and
+// their sums in single precision (eight SIMD lanes instead of four), the inputs rounded to float
+// once per evaluation (positions relative to the centre of the particles' bounding box) and the
+// sums converted back to double; the state, the time integration and the neighbour search stay
+// in double. For the standard pair form of the planar geometry over a half list, without
+// artificial heat or the viscosity switch (MixedPrecisionApplies). Its cost and error:
+// docs/performance.md and docs/verification.md, "Mixed precision".
+enum class FluidPrecision : int { kDouble = 0, kMixed = 1 };
+
 // Rates of every particle: complete for the owned ones; a ghost's entries hold the j-side terms of
 // the pairs listed with it (see ListTranslatedPairsOnce for where they go).
 struct FluidRates {
@@ -58,13 +67,20 @@ struct FluidRates {
   // Working storage of the pair loops (per-particle packed records of their inputs and sums),
   // kept here so that repeated evaluations into the same rates reuse it.
   std::vector<double> packed_inputs, packed_sums;
+  std::vector<float> single_inputs, single_sums;  // (FluidPrecision::kMixed)
 };
 
-// dv/dt (without body forces), de/dt, drho/dt and max |mu| of the owned particles.
+// Whether the mixed-precision loop covers this evaluation (see FluidPrecision).
+bool MixedPrecisionApplies(const Particles& particles, const NeighbourList& list,
+                           const ViscosityParameters& viscosity, PairForm form);
+
+// dv/dt (without body forces), de/dt, drho/dt and max |mu| of the owned particles. kMixed where
+// MixedPrecisionApplies is false throws std::invalid_argument (the solver refuses such options).
 void ComputeFluidRates(const Particles& particles, const NeighbourList& list, KernelType kernel,
                        const ViscosityParameters& viscosity, FluidRates* rates,
                        PairForm form = PairForm::kStandard,
-                       AxisForm axis_form = AxisForm::kCompatible);
+                       AxisForm axis_form = AxisForm::kCompatible,
+                       FluidPrecision precision = FluidPrecision::kDouble);
 
 // The pressure p_o outside the open sides of the domain: the particles marked in `near_open`
 // (owned; the caller marks those near an open side) get the gauge form of their pressure force,

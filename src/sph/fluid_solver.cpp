@@ -20,6 +20,7 @@ constexpr double kHuge = std::numeric_limits<double>::infinity();
 
 const char* const kHModeNames[] = {"fixed", "density"};
 const char* const kIntegratorNames[] = {"kdk", "pc"};
+const char* const kPrecisionNames[] = {"double", "mixed"};
 
 // The names of the particle fields, less `skipped`.
 std::vector<std::string> FieldsExcept(std::initializer_list<const char*> skipped) {
@@ -51,7 +52,8 @@ const std::vector<std::string>& GhostRefreshFields(bool without_eos) {
 
 PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
   FluidOptions o;
-  PetscInt kernel = 0, density = 1, h_mode = 1, integrator = 0, interface = 0, axis_form = 0;
+  PetscInt kernel = 0, density = 1, h_mode = 1, integrator = 0, interface = 0, axis_form = 0,
+           precision = 0;
   PetscReal gravity[3] = {0, 0, 0};
   PetscInt n_gravity = 3;
   PetscBool gravity_set = PETSC_FALSE;
@@ -80,6 +82,12 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
                               "conservative",
                               nullptr, kAxisFormOptionNames, 2, kAxisFormOptionNames[axis_form],
                               &axis_form, nullptr));
+  PetscCall(PetscOptionsEList("-precision",
+                              "Arithmetic of the force loop: double, or mixed (pair terms and "
+                              "their sums in single precision, state and integration in double; "
+                              "planar, standard pair form, no -sph_av_heat or -sph_av_switch)",
+                              nullptr, kPrecisionNames, 2, kPrecisionNames[precision], &precision,
+                              nullptr));
   PetscCall(PetscOptionsEList("-h_mode",
                               "Smoothing length: fixed in time, or h = eta (m/rho)^(1/d) each step",
                               nullptr, kHModeNames, 2, kHModeNames[h_mode], &h_mode, nullptr));
@@ -154,6 +162,7 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
   o.density = static_cast<DensityMode>(density);
   o.interface = static_cast<InterfaceMode>(interface);
   o.axis_form = static_cast<AxisForm>(axis_form);
+  o.precision = static_cast<FluidPrecision>(precision);
   PetscCheck(o.interface == InterfaceMode::kNone || o.density != DensityMode::kNumber, comm,
              PETSC_ERR_USER_INPUT,
              "-sph_interface %s is not allowed with -sph_density number (use continuity or "
@@ -190,6 +199,16 @@ PetscErrorCode FluidSolver::SetFromOptions(MPI_Comm comm) {
              "-sph_av_epsilon = %g is not allowed: must be > 0", o.viscosity.epsilon);
   PetscCheck(o.viscosity.heat >= 0.0, comm, PETSC_ERR_USER_INPUT,
              "-sph_av_heat = %g is not allowed: must be >= 0", o.viscosity.heat);
+  const char* mixed_conflict = o.density == DensityMode::kNumber     ? "-sph_density number"
+                               : o.interface != InterfaceMode::kNone ? "-sph_interface"
+                               : o.viscosity.heat > 0.0              ? "-sph_av_heat > 0"
+                               : o.viscosity.use_switch              ? "-sph_av_switch"
+                                                                     : nullptr;
+  PetscCheck(o.precision == FluidPrecision::kDouble || mixed_conflict == nullptr, comm,
+             PETSC_ERR_USER_INPUT,
+             "-sph_precision mixed is not allowed with %s: the mixed loop has the standard pair "
+             "terms only (use -sph_precision double)",
+             mixed_conflict);
   PetscCheck(o.dt_max > 0.0, comm, PETSC_ERR_USER_INPUT,
              "-sph_dt_max = %g is not allowed: must be > 0", o.dt_max);
   PetscCheck(o.dt_min >= 0.0 && o.dt_min < o.dt_max, comm, PETSC_ERR_USER_INPUT,
@@ -224,6 +243,10 @@ PetscErrorCode FluidSolver::CheckFormAndGeometry(Geometry geometry) const {
              PETSC_ERR_USER_INPUT,
              "-sph_density number is not allowed with -scene_symmetry axisymmetric or spherical: "
              "the multiphase form is planar only (use summation or continuity)");
+  PetscCheck(options_.precision == FluidPrecision::kDouble || geometry == Geometry::kPlanar, comm_,
+             PETSC_ERR_USER_INPUT,
+             "-sph_precision mixed is not allowed with -scene_symmetry axisymmetric or "
+             "spherical: the mixed loop is planar only (use -sph_precision double)");
   PetscFunctionReturn(0);
 }
 
@@ -523,7 +546,7 @@ PetscErrorCode FluidSolver::ComputeSummationDensity() {
 
 void FluidSolver::ComputeForces(Rates* rates) const {
   ComputeFluidRates(particles_, active_list_, options_.kernel, options_.viscosity, rates,
-                    PairFormOf(), options_.axis_form);
+                    PairFormOf(), options_.axis_form, options_.precision);
   for (std::size_t i = 0; i < particles_.n_owned; ++i) {
     rates->ax[i] += options_.gravity[0];
     if (particles_.dim > 1) rates->ay[i] += options_.gravity[1];

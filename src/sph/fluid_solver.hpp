@@ -46,6 +46,8 @@ struct FluidOptions {
   InterfaceMode interface = InterfaceMode::kNone;
   // The axisymmetric and spherical forms' hoop terms within 2h of the axis (-sph_axis_form).
   AxisForm axis_form = AxisForm::kCompatible;
+  // The force loop's arithmetic (-sph_precision; fluid_rates.hpp, FluidPrecision).
+  FluidPrecision precision = FluidPrecision::kDouble;
   SmoothingLengthMode h_mode = SmoothingLengthMode::kDensity;
   Integrator integrator = Integrator::kKickDriftKick;
   double h_factor = 1.3;  // eta in h = eta (m / rho)^(1/d)

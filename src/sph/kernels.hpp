@@ -22,8 +22,9 @@ inline double KernelNormalisation(KernelType type, int dim) {
 }
 
 // max(t, 0) as a compare-and-select (std::fmax is a library call when NaN rules apply).
-inline double PositivePart(double t) {
-  return t > 0.0 ? t : 0.0;
+template <class T>
+inline T PositivePart(T t) {
+  return t > T(0) ? t : T(0);
 }
 
 // Shape f(q) and f'(q)/q of each kernel, templated so pair loops can be specialised.
@@ -70,22 +71,20 @@ inline double KernelShapeDerivativeOverQ<KernelType::kWendlandC2>(double q, int 
 }
 
 // The same f'(q)/q given 1/q as well, so the hot loop needs no division here (q > 0); branch
-// free like KernelShape.
-template <KernelType type>
-inline double KernelShapeDerivativeOverQ(double q, double inverse_q, int dim);
-
-template <>
-inline double KernelShapeDerivativeOverQ<KernelType::kCubicSpline>(double q, double inverse_q,
-                                                                   int) {
-  const double inner = -3.0 + 2.25 * q;
-  const double t = PositivePart(2.0 - q);
-  const double outer = -0.75 * t * t * inverse_q;
-  return q < 1.0 ? inner : outer;
-}
-
-template <>
-inline double KernelShapeDerivativeOverQ<KernelType::kWendlandC2>(double q, double, int dim) {
-  return KernelShapeDerivativeOverQ<KernelType::kWendlandC2>(q, dim);
+// free like KernelShape. T is the loop's arithmetic type (double, or float in the
+// mixed-precision loop); the constants are exact in both.
+template <KernelType type, class T>
+inline T KernelShapeDerivativeOverQ(T q, T inverse_q, int dim) {
+  if constexpr (type == KernelType::kCubicSpline) {
+    const T inner = T(-3.0) + T(2.25) * q;
+    const T t = PositivePart(T(2.0) - q);
+    const T outer = T(-0.75) * t * t * inverse_q;
+    return q < T(1.0) ? inner : outer;
+  } else {
+    const T t = PositivePart(T(1.0) - T(0.5) * q);
+    if (dim == 1) return T(-3.0) * t * t;
+    return T(-5.0) * t * t * t;
+  }
 }
 
 // Runtime-dispatched kernel for code off the hot path (probes, tests, set-up).

@@ -1,7 +1,8 @@
 // The row staging of the pair loops on targets without SIMD gathers and scatters
 // (row_staging.hpp): staged rows are exact copies of the records, packing and unpacking copy the
 // fields, and the record updates equal the scalar sums and maxima bit for bit, for rows of every
-// length modulo the vector width.
+// length modulo the vector width; and the same for the single-precision records of the
+// mixed-precision loop (rounding once, on packing, and widening exactly on unpacking).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -131,6 +132,128 @@ TEST(RowStaging, RecordUpdatesEqualScalarSumsAndMaxima) {
       for (std::size_t k = 0; k < count; ++k) {
         for (int field = 0; field < kFields; ++field) {
           ASSERT_EQ(records.record(k)[field], expected[k * kFields + field])
+              << n_fields << " fields, after a row of " << n << ": particle " << k << ", field "
+              << field;
+        }
+      }
+    }
+  }
+}
+
+// The single-precision records (two groups of eight floats, twelve fields staged as the
+// mixed-precision loop stages them): staged rows are exact copies.
+TEST(RowStagingSingle, StagedRowsCopyTheRecords) {
+  std::mt19937 generator(17);
+  std::uniform_real_distribution<float> value(-1.0f, 1.0f);
+  const std::size_t count = 60;
+  constexpr int kStaged = 12;
+  PackedRecords<2, float> records(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    for (int field = 0; field < 16; ++field) records.record(k)[field] = value(generator);
+  }
+  for (std::size_t n : {0, 1, 7, 8, 9, 16, 41}) {
+    const std::vector<std::int32_t> row = RandomRow(count, n, &generator);
+    const std::vector<std::int64_t> offsets = {0, static_cast<std::int64_t>(n)};
+    RowBuffersOf<float> buffers(offsets, kStaged);
+    EXPECT_EQ(buffers.stride() % 8, 0u);
+    float* rows[kStaged];
+    for (int field = 0; field < kStaged; ++field) rows[field] = buffers.field(field);
+    StageRow(records, row.data(), static_cast<std::int64_t>(n), kStaged, rows);
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int field = 0; field < kStaged; ++field) {
+        ASSERT_EQ(rows[field][k], records.record(static_cast<std::size_t>(row[k]))[field])
+            << "row length " << n << ", entry " << k << ", field " << field;
+      }
+    }
+  }
+}
+
+// Packing rounds field - shift to float once (what a scalar cast gives); unpacking widens the
+// first n_fields of one-group records to double exactly and leaves the other outputs alone.
+TEST(RowStagingSingle, PackingRoundsOnceAndUnpackingWidensExactly) {
+  std::mt19937 generator(19);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  constexpr int kPacked = 12;
+  for (std::size_t count : {0, 1, 7, 8, 9, 30}) {
+    std::vector<std::vector<double>> fields(kPacked, std::vector<double>(count));
+    const double* inputs[kPacked];
+    double shifts[kPacked];
+    for (int field = 0; field < kPacked; ++field) {
+      for (double& entry : fields[field]) entry = 10.0 + value(generator);
+      inputs[field] = fields[field].data();
+      shifts[field] = field < 3 ? 10.0 + 0.1 * field : 0.0;
+    }
+    PackedRecords<2, float> records(count);
+    PackRecords(inputs, shifts, count, kPacked, &records);
+    for (std::size_t k = 0; k < count; ++k) {
+      for (int field = 0; field < kPacked; ++field) {
+        ASSERT_EQ(records.record(k)[field], static_cast<float>(fields[field][k] - shifts[field]))
+            << "count " << count << ", record " << k << ", field " << field;
+      }
+    }
+    PackedRecords<1, float> sums(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      for (int field = 0; field < 8; ++field) sums.record(k)[field] = records.record(k)[field];
+    }
+    for (int n_fields : {8, 6}) {
+      std::vector<std::vector<double>> outputs(8, std::vector<double>(count, 7.0));
+      double* targets[8];
+      for (int field = 0; field < 8; ++field) targets[field] = outputs[field].data();
+      UnpackRecords(sums, count, n_fields, targets);
+      for (int field = 0; field < 8; ++field) {
+        for (std::size_t k = 0; k < count; ++k) {
+          const double expected =
+              field < n_fields ? static_cast<double>(sums.record(k)[field]) : 7.0;
+          ASSERT_EQ(outputs[field][k], expected) << "count " << count << ", " << n_fields
+                                                 << " fields, entry " << k << ", field " << field;
+        }
+      }
+    }
+  }
+}
+
+// As RecordUpdatesEqualScalarSumsAndMaxima, for the float records of the sums (eight fields; the
+// loop updates six with the maximum in the fifth place), rows padded to whole vectors of eight.
+TEST(RowStagingSingle, RecordUpdatesEqualScalarSumsAndMaxima) {
+  for (int n_fields : {8, 6}) {
+    std::mt19937 generator(23);
+    std::uniform_real_distribution<float> value(-1.0f, 1.0f);
+    const std::size_t count = 60;
+    const int max_field = 5;
+    PackedRecords<1, float> records(count);
+    std::vector<float> expected(count * 8);
+    for (std::size_t k = 0; k < count; ++k) {
+      for (int field = 0; field < 8; ++field) {
+        records.record(k)[field] = expected[k * 8 + field] = value(generator);
+      }
+    }
+    const std::pair<std::size_t, bool> rows_in_turn[] = {
+        {1, false},  {3, false}, {8, false}, {9, false}, {16, false}, {41, false},
+        {47, false}, {1, true},  {3, true},  {9, true},  {41, true}};
+    for (const auto& [length, padded] : rows_in_turn) {
+      std::vector<std::int32_t> row = RandomRow(count, length + 1, &generator);
+      const std::int32_t repeated = row.back();
+      row.pop_back();
+      while (padded && row.size() % 8 != 0) row.push_back(repeated);
+      const std::size_t n = row.size();
+      const std::vector<std::int64_t> offsets = {0, static_cast<std::int64_t>(n)};
+      RowBuffersOf<float> buffers(offsets, 8);
+      float* rows[8];
+      for (int field = 0; field < 8; ++field) {
+        rows[field] = buffers.field(field);
+        for (std::size_t k = 0; k < n; ++k) rows[field][k] = value(generator);
+      }
+      AddRowToRecords(row.data(), static_cast<std::int64_t>(n), rows, n_fields, max_field,
+                      &records);
+      for (std::size_t k = 0; k < n; ++k) {
+        for (int field = 0; field < n_fields; ++field) {
+          float& target = expected[static_cast<std::size_t>(row[k]) * 8 + field];
+          target = field == max_field ? std::max(target, rows[field][k]) : target + rows[field][k];
+        }
+      }
+      for (std::size_t k = 0; k < count; ++k) {
+        for (int field = 0; field < 8; ++field) {
+          ASSERT_EQ(records.record(k)[field], expected[k * 8 + field])
               << n_fields << " fields, after a row of " << n << ": particle " << k << ", field "
               << field;
         }
