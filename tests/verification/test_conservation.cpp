@@ -20,8 +20,10 @@ struct ConservationRun {
   long steps = 0;
 };
 
-PetscErrorCode RunPeriodicBox(const char* integrator, const char* density, ConservationRun* run) {
+PetscErrorCode RunPeriodicBox(const char* integrator, const char* density, ConservationRun* run,
+                              const char* precision = "double") {
   PetscFunctionBeginUser;
+  PetscCall(PetscOptionsSetValue(nullptr, "-sph_precision", precision));
   PetscCall(PetscOptionsSetValue(nullptr, "-box_n", "10"));
   PetscCall(PetscOptionsSetValue(nullptr, "-box_perturbation", "0.1"));
   PetscCall(PetscOptionsSetValue(nullptr, "-sph_integrator", integrator));
@@ -37,18 +39,22 @@ PetscErrorCode RunPeriodicBox(const char* integrator, const char* density, Conse
   PetscCall(RunToTime(&solver, 2.0));
   PetscCall(solver.ComputeBudget(&run->final));
   run->steps = solver.step_count();
-  for (const char* name : {"-box_n", "-box_perturbation", "-sph_integrator", "-sph_density"}) {
+  for (const char* name :
+       {"-box_n", "-box_perturbation", "-sph_integrator", "-sph_density", "-sph_precision"}) {
     PetscCall(PetscOptionsClearValue(nullptr, name));
   }
   PetscFunctionReturn(0);
 }
 
-void ExpectConserved(const ConservationRun& run) {
+// momentum_tolerance: of the momentum scale (round-off of the force sums: double, or float with
+// -sph_precision mixed).
+void ExpectConserved(const ConservationRun& run, double momentum_tolerance = 1e-12) {
   EXPECT_EQ(run.final.mass, run.initial.mass);
   // Momentum scale: total mass times the perturbation speed (0.1 c, c = sqrt(1.4) for p = rho = 1).
   const double momentum_scale = run.initial.mass * 0.1 * std::sqrt(1.4);
   for (int k = 0; k < 3; ++k) {
-    EXPECT_LT(std::abs(run.final.momentum[k] - run.initial.momentum[k]), 1e-12 * momentum_scale)
+    EXPECT_LT(std::abs(run.final.momentum[k] - run.initial.momentum[k]),
+              momentum_tolerance * momentum_scale)
         << "momentum component " << k;
   }
   const double drift =
@@ -74,6 +80,15 @@ TEST(Conservation, PeriodicBoxKickDriftKickContinuityDensity) {
   ConservationRun run;
   ASSERT_EQ(RunPeriodicBox("kdk", "continuity", &run), 0);
   ExpectConserved(run);
+}
+
+// The mixed-precision force loop: each side of a pair rounds its float sum on its own, so the
+// momentum is conserved to float round-off (measured 3.4e-8 of the scale over the 145 steps,
+// against 1e-13 in double); the energy drift is that of the double loop (7.1e-6).
+TEST(Conservation, PeriodicBoxMixedPrecision) {
+  ConservationRun run;
+  ASSERT_EQ(RunPeriodicBox("kdk", "continuity", &run, "mixed"), 0);
+  ExpectConserved(run, 2e-7);
 }
 
 }  // namespace
