@@ -24,6 +24,8 @@ struct Domain::GhostPlan {
   std::size_t n_owned = 0, n_total = 0;
   std::vector<std::vector<std::size_t>> send_index;       // per destination: owned indices
   std::vector<std::vector<std::int32_t>> send_transform;  // per destination: transform codes
+  // per destination: the entries m whose transform is a translation (AddGhostsToSources)
+  std::vector<std::vector<std::size_t>> translated;
   std::vector<int> send_count, recv_count;                // per rank
   std::vector<std::size_t> recv_first;                    // per source: first ghost (from n_owned)
   std::vector<std::int32_t> ghost_transform;              // per ghost
@@ -193,6 +195,12 @@ PetscErrorCode Domain::BuildGhosts(Particles* particles, double width) {
           }
         }
       }
+    }
+  }
+  plan.translated.assign(n_ranks_, {});
+  for (int r = 0; r < n_ranks_; ++r) {
+    for (std::size_t m = 0; m < plan.send_transform[r].size(); ++m) {
+      if (IsTranslation(plan.send_transform[r][m])) plan.translated[r].push_back(m);
     }
   }
   PetscCall(ExchangeGhosts(particles, true, kAllFields, 0x1FFu));
@@ -392,8 +400,7 @@ PetscErrorCode Domain::AddGhostsToSources(const std::vector<std::vector<double>*
   std::vector<double> values(n_fields);
   for (int d = 0; d < n_ranks_; ++d) {
     const std::vector<std::size_t>& sources = plan.send_index[d];
-    for (std::size_t m = 0; m < sources.size(); ++m) {
-      if (!IsTranslation(plan.send_transform[d][m])) continue;
+    for (const std::size_t m : plan.translated[d]) {
       if (d == rank_) {
         const std::size_t ghost = n_owned + plan.recv_first[rank_] + m;
         for (std::size_t f = 0; f < n_fields; ++f) values[f] = (*fields[f])[ghost];

@@ -329,8 +329,8 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
     const std::int64_t n_row = row_end - row_begin;
     const std::int64_t n_loop = kStage ? (n_row + 3) / 4 * 4 : n_row;  // (padded)
     if constexpr (kStage) {
-      std::copy(indices + row_begin, indices + row_end, row_index.data());
-      std::fill(row_index.data() + n_row, row_index.data() + n_loop, static_cast<std::int32_t>(i));
+      CopyPaddedRow(indices + row_begin, n_row, n_loop, static_cast<std::int32_t>(i),
+                    row_index.data());
       StageRow(records, row_index.data(), n_loop, staged_rows);
       // The square root and the division first, in a loop of their own: its iterations are
       // short, so many are in flight and their latencies overlap (in one loop with the pair
@@ -580,24 +580,16 @@ void MixedPrecisionRatesLoop(const Particles& particles, const NeighbourList& li
   }
   // The records: x, y, z (from the centre), h, vx, vy, vz, m | rho, c, p / rho^2, m / rho.
   constexpr int kInputs = 12;
-  std::vector<double> pressure_terms(n), volumes(n);
+  rates_out->single_scratch.resize(2 * n);
+  double* __restrict pressure_terms = rates_out->single_scratch.data();
+  double* __restrict volumes = pressure_terms + n;
   for (std::size_t i = 0; i < n; ++i) {
     pressure_terms[i] = p.pressure[i] / (p.density[i] * p.density[i]);
     volumes[i] = p.mass[i] / p.density[i];
   }
   PackedRecords<2, float> records(n, &rates_out->single_inputs, false);
-  const double* fields[kInputs] = {p.x,
-                                   p.y,
-                                   p.z,
-                                   p.h,
-                                   p.vx,
-                                   p.vy,
-                                   p.vz,
-                                   p.mass,
-                                   p.density,
-                                   p.sound_speed,
-                                   pressure_terms.data(),
-                                   volumes.data()};
+  const double* fields[kInputs] = {p.x,  p.y,    p.z,       p.h,           p.vx,           p.vy,
+                                   p.vz, p.mass, p.density, p.sound_speed, pressure_terms, volumes};
   const double shifts[kInputs] = {centre[0], centre[1], centre[2], 0, 0, 0, 0, 0, 0, 0, 0, 0};
   PackRecords(fields, shifts, n, kInputs, &records);
   // The sums: acceleration, density rate, energy rate, mu.
@@ -646,8 +638,8 @@ void MixedPrecisionRatesLoop(const Particles& particles, const NeighbourList& li
     const std::int64_t row_begin = offsets[i], row_end = offsets[i + 1];
     const std::int64_t n_row = row_end - row_begin;
     const std::int64_t n_loop = (n_row + 7) / 8 * 8;  // padded with i (exact zeros, as above)
-    std::copy(indices + row_begin, indices + row_end, row_index.data());
-    std::fill(row_index.data() + n_row, row_index.data() + n_loop, static_cast<std::int32_t>(i));
+    CopyPaddedRow(indices + row_begin, n_row, n_loop, static_cast<std::int32_t>(i),
+                  row_index.data());
     StageRow(records, row_index.data(), n_loop, kInputs, staged_rows);
 #pragma omp simd
     for (std::int64_t slot = 0; slot < n_loop; ++slot) {

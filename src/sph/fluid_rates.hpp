@@ -68,6 +68,7 @@ struct FluidRates {
   // kept here so that repeated evaluations into the same rates reuse it.
   std::vector<double> packed_inputs, packed_sums;
   std::vector<float> single_inputs, single_sums;  // (FluidPrecision::kMixed)
+  std::vector<double> single_scratch;
 };
 
 // Whether the mixed-precision loop covers this evaluation (see FluidPrecision).

@@ -10,6 +10,7 @@
 
 #include "core/stages.hpp"
 #include "materials/jwl.hpp"
+#include "sph/cube_root.hpp"
 #include "sph/detonation.hpp"
 #include "sph/fluid_rates.hpp"
 
@@ -354,7 +355,7 @@ void FluidSolver::UpdateSmoothingLengths() {
     particles_.smoothing_length[i] =
         options_.h_factor * (particles_.dim == 1
                                  ? volume
-                                 : (particles_.dim == 2 ? std::sqrt(volume) : std::cbrt(volume)));
+                                 : (particles_.dim == 2 ? std::sqrt(volume) : CubeRoot(volume)));
   }
   (void)exponent;
 }
@@ -626,18 +627,34 @@ PetscErrorCode FluidSolver::StableTimeStepWithParticle(double* dt, long long* id
     int rank;
   } local{kHuge, 0}, global{kHuge, 0};
   PetscCallMPI(MPI_Comm_rank(comm_, &local.rank));
-  std::size_t limiting = 0;
+  const double cfl = options_.cfl;
+  const double* __restrict h = particles_.smoothing_length.data();
+  const double* __restrict c = particles_.sound_speed.data();
+  const double* __restrict max_mu = particles_.max_mu.data();
+  const double* __restrict ax = particles_.ax.data();
+  const double* __restrict ay = particles_.ay.data();
+  const double* __restrict az = particles_.az.data();
+  auto StepOf = [&](std::size_t i) {  // branch free, so that the search below vectorises
+    // min(kHuge, CFL step) where the signal speed is positive, then min with the acceleration
+    // step where the acceleration is (a NaN candidate loses either comparison)
+    const double signal = c[i] + 1.2 * (alpha * c[i] + beta * max_mu[i]);
+    const double courant_candidate = cfl * h[i] / signal;
+    const double courant = signal > 0.0 && courant_candidate < kHuge ? courant_candidate : kHuge;
+    const double acceleration = std::sqrt(ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i]);
+    const double force_candidate = 0.25 * std::sqrt(h[i] / acceleration);
+    const double dt_i = acceleration > 0.0 && force_candidate < courant ? force_candidate : courant;
+    return dt_i == dt_i ? dt_i : 0.0;  // NaN state: report as a collapsed step
+  };
+  double smallest = kHuge;
+#pragma omp simd reduction(min : smallest)
   for (std::size_t i = 0; i < particles_.n_owned; ++i) {
-    const double h = particles_.smoothing_length[i], c = particles_.sound_speed[i];
-    double dt_i = kHuge;
-    const double signal = c + 1.2 * (alpha * c + beta * particles_.max_mu[i]);
-    if (signal > 0.0) dt_i = std::min(dt_i, options_.cfl * h / signal);
-    const double acceleration =
-        std::sqrt(particles_.ax[i] * particles_.ax[i] + particles_.ay[i] * particles_.ay[i] +
-                  particles_.az[i] * particles_.az[i]);
-    if (acceleration > 0.0) dt_i = std::min(dt_i, 0.25 * std::sqrt(h / acceleration));
-    if (!(dt_i == dt_i)) dt_i = 0.0;  // NaN state: report as a collapsed step
-    if (dt_i < local.dt) local.dt = dt_i, limiting = i;
+    const double dt_i = StepOf(i);
+    smallest = dt_i < smallest ? dt_i : smallest;
+  }
+  local.dt = smallest;
+  std::size_t limiting = 0;  // the first particle with that step
+  if (id) {
+    while (limiting + 1 < particles_.n_owned && !(StepOf(limiting) == smallest)) ++limiting;
   }
   PetscCallMPI(MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm_));
   *dt = global.dt;
@@ -928,7 +945,18 @@ PetscErrorCode FluidSolver::CheckStability(long step) const {
   long long worst_id = std::numeric_limits<long long>::max();
   int problem = kNone;
   std::size_t worst_index = 0;
+  // A quick pass for the common case: every value finite (v - v is 0 exactly then), densities
+  // positive, no negative energy; else the particle-by-particle search below.
+  bool suspect = false;
+#pragma omp simd reduction(| : suspect)
   for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const double finite = (p.x[i] - p.x[i]) + (p.y[i] - p.y[i]) + (p.z[i] - p.z[i]) +
+                          (p.vx[i] - p.vx[i]) + (p.vy[i] - p.vy[i]) + (p.vz[i] - p.vz[i]) +
+                          (p.density[i] - p.density[i]) + (p.energy[i] - p.energy[i]) +
+                          (p.pressure[i] - p.pressure[i]);
+    suspect |= !(finite == 0.0) | !(p.density[i] > 0.0) | (p.energy[i] < 0.0);
+  }
+  for (std::size_t i = 0; i < p.n_owned && suspect; ++i) {
     int found = kNone;
     if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.z[i])) {
       found = kPosition;
