@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "sph/row_staging.hpp"
@@ -596,34 +597,44 @@ void MixedPrecisionRatesLoop(const Particles& particles, const NeighbourList& li
   constexpr int kSums = 6;
   constexpr int kMuField = 5;
   PackedRecords<1, float> sums(n, &rates_out->single_sums, true);
-  RowBuffersOf<float> staging(list.offsets, kInputs + 3);
-  RowBuffersOf<float> deferred(list.offsets, kSums);
-  std::vector<std::int32_t> row_index(staging.stride());
+  // A row is computed in chunks of at most kChunk slots (the row padded to whole vectors of
+  // eight with i), staged in one block of fixed-size arrays: every buffer of the passes is then
+  // at a compile-time offset from one address, which leaves the registers to the arithmetic
+  // (with a pointer per buffer, the pair pass spilled some of them to the stack).
+  constexpr std::int64_t kChunk = 64;
+  struct alignas(32) Chunk {
+    float input[kInputs][kChunk];
+    float gradient_factor[kChunk], inverse_denominator[kChunk], r2[kChunk];
+    float sums[kSums][kChunk];
+    std::int32_t index[kChunk];
+  };
+  const auto chunk_storage = std::make_unique<Chunk>();
+  Chunk& chunk = *chunk_storage;
   float* staged_rows[kInputs];
-  for (int field = 0; field < kInputs; ++field) staged_rows[field] = staging.field(field);
+  for (int field = 0; field < kInputs; ++field) staged_rows[field] = chunk.input[field];
   float* deferred_rows[kSums];
-  for (int field = 0; field < kSums; ++field) deferred_rows[field] = deferred.field(field);
-  const float* __restrict staged_x = staged_rows[0];
-  const float* __restrict staged_y = staged_rows[1];
-  const float* __restrict staged_z = staged_rows[2];
-  const float* __restrict staged_h = staged_rows[3];
-  const float* __restrict staged_vx = staged_rows[4];
-  const float* __restrict staged_vy = staged_rows[5];
-  const float* __restrict staged_vz = staged_rows[6];
-  const float* __restrict staged_mass = staged_rows[7];
-  const float* __restrict staged_density = staged_rows[8];
-  const float* __restrict staged_sound_speed = staged_rows[9];
-  const float* __restrict staged_pressure_term = staged_rows[10];
-  const float* __restrict staged_volume = staged_rows[11];
-  float* __restrict staged_gradient_factor = staging.field(kInputs);
-  float* __restrict staged_inverse_denominator = staging.field(kInputs + 1);
-  float* __restrict staged_r2 = staging.field(kInputs + 2);
-  float* __restrict deferred_ax = deferred_rows[0];
-  float* __restrict deferred_ay = deferred_rows[1];
-  float* __restrict deferred_az = deferred_rows[2];
-  float* __restrict deferred_density = deferred_rows[3];
-  float* __restrict deferred_energy = deferred_rows[4];
-  float* __restrict deferred_mu = deferred_rows[kMuField];
+  for (int field = 0; field < kSums; ++field) deferred_rows[field] = chunk.sums[field];
+  const auto& staged_x = chunk.input[0];
+  const auto& staged_y = chunk.input[1];
+  const auto& staged_z = chunk.input[2];
+  const auto& staged_h = chunk.input[3];
+  const auto& staged_vx = chunk.input[4];
+  const auto& staged_vy = chunk.input[5];
+  const auto& staged_vz = chunk.input[6];
+  const auto& staged_mass = chunk.input[7];
+  const auto& staged_density = chunk.input[8];
+  const auto& staged_sound_speed = chunk.input[9];
+  const auto& staged_pressure_term = chunk.input[10];
+  const auto& staged_volume = chunk.input[11];
+  auto& staged_gradient_factor = chunk.gradient_factor;
+  auto& staged_inverse_denominator = chunk.inverse_denominator;
+  auto& staged_r2 = chunk.r2;
+  auto& deferred_ax = chunk.sums[0];
+  auto& deferred_ay = chunk.sums[1];
+  auto& deferred_az = chunk.sums[2];
+  auto& deferred_density = chunk.sums[3];
+  auto& deferred_energy = chunk.sums[4];
+  auto& deferred_mu = chunk.sums[kMuField];
   const float sigma = static_cast<float>(KernelNormalisation(kType, kDim));
   const float epsilon = static_cast<float>(viscosity.epsilon);
   for (std::size_t i = 0; i < n_owned; ++i) {
@@ -638,52 +649,56 @@ void MixedPrecisionRatesLoop(const Particles& particles, const NeighbourList& li
     const std::int64_t row_begin = offsets[i], row_end = offsets[i + 1];
     const std::int64_t n_row = row_end - row_begin;
     const std::int64_t n_loop = (n_row + 7) / 8 * 8;  // padded with i (exact zeros, as above)
-    CopyPaddedRow(indices + row_begin, n_row, n_loop, static_cast<std::int32_t>(i),
-                  row_index.data());
-    StageRow(records, row_index.data(), n_loop, kInputs, staged_rows);
+    for (std::int64_t begin = 0; begin < n_loop; begin += kChunk) {
+      const std::int64_t n_chunk = std::min(kChunk, n_loop - begin);
+      const std::int64_t n_listed = std::clamp<std::int64_t>(n_row - begin, 0, n_chunk);
+      CopyPaddedRow(indices + row_begin + begin, n_listed, n_chunk, static_cast<std::int32_t>(i),
+                    chunk.index);
+      StageRow(records, chunk.index, n_chunk, kInputs, staged_rows);
 #pragma omp simd
-    for (std::int64_t slot = 0; slot < n_loop; ++slot) {
-      const float dx = xi - staged_x[slot], dy = yi - staged_y[slot], dz = zi - staged_z[slot];
-      const float r2 = dx * dx + dy * dy + dz * dz;
-      const float hbar = 0.5f * (hi + staged_h[slot]);
-      const PairGeometry<float> geometry =
-          PairGeometryOf<kType, kDim>(r2, hbar, InsideSupport(r2, hbar), particle_i.density,
-                                      staged_density[slot], sigma, epsilon);
-      staged_gradient_factor[slot] = geometry.gradient_factor;
-      staged_inverse_denominator[slot] = geometry.inverse_denominator;
-      staged_r2[slot] = r2;
-    }
+      for (std::int64_t slot = 0; slot < n_chunk; ++slot) {
+        const float dx = xi - staged_x[slot], dy = yi - staged_y[slot], dz = zi - staged_z[slot];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float hbar = 0.5f * (hi + staged_h[slot]);
+        const PairGeometry<float> geometry =
+            PairGeometryOf<kType, kDim>(r2, hbar, InsideSupport(r2, hbar), particle_i.density,
+                                        staged_density[slot], sigma, epsilon);
+        staged_gradient_factor[slot] = geometry.gradient_factor;
+        staged_inverse_denominator[slot] = geometry.inverse_denominator;
+        staged_r2[slot] = r2;
+      }
 #pragma omp simd reduction(+ : acc_x, acc_y, acc_z, drho_i, de_i) reduction(max : mu_i)
-    for (std::int64_t slot = 0; slot < n_loop; ++slot) {
-      const float dx = xi - staged_x[slot], dy = yi - staged_y[slot], dz = zi - staged_z[slot];
-      const float r2 = staged_r2[slot];
-      const float hbar = 0.5f * (hi + staged_h[slot]);
-      const PairParticleOf<float> particle_j{
-          staged_mass[slot],          staged_density[slot], 0.0f, staged_sound_speed[slot], 0.0f,
-          staged_pressure_term[slot], staged_volume[slot]};
-      const float gradient_factor = staged_gradient_factor[slot];
-      const float v_dot_x = (vxi - staged_vx[slot]) * dx + (vyi - staged_vy[slot]) * dy +
-                            (vzi - staged_vz[slot]) * dz;
-      const PairRatesOf<float> rates = FluidPairRatesOf<false, false, false, float>(
-          particle_i, particle_j, r2, v_dot_x, hbar, gradient_factor,
-          staged_inverse_denominator[slot], viscosity);
-      const float mu = gradient_factor != 0.0f ? rates.mu : 0.0f;  // (inside the support)
-      const float force_i = -particle_j.mass * rates.force_factor * gradient_factor;
-      acc_x += force_i * dx;
-      acc_y += force_i * dy;
-      acc_z += force_i * dz;
-      drho_i += rates.density_rate_i;
-      de_i += rates.energy_rate_i;
-      mu_i = mu > mu_i ? mu : mu_i;
-      const float force_j = particle_i.mass * rates.force_factor * gradient_factor;
-      deferred_ax[slot] = force_j * dx;
-      deferred_ay[slot] = force_j * dy;
-      deferred_az[slot] = force_j * dz;
-      deferred_density[slot] = rates.density_rate_j;
-      deferred_energy[slot] = rates.energy_rate_j;
-      deferred_mu[slot] = mu;
+      for (std::int64_t slot = 0; slot < n_chunk; ++slot) {
+        const float dx = xi - staged_x[slot], dy = yi - staged_y[slot], dz = zi - staged_z[slot];
+        const float r2 = staged_r2[slot];
+        const float hbar = 0.5f * (hi + staged_h[slot]);
+        const PairParticleOf<float> particle_j{
+            staged_mass[slot],          staged_density[slot], 0.0f, staged_sound_speed[slot], 0.0f,
+            staged_pressure_term[slot], staged_volume[slot]};
+        const float gradient_factor = staged_gradient_factor[slot];
+        const float v_dot_x = (vxi - staged_vx[slot]) * dx + (vyi - staged_vy[slot]) * dy +
+                              (vzi - staged_vz[slot]) * dz;
+        const PairRatesOf<float> rates = FluidPairRatesOf<false, false, false, float>(
+            particle_i, particle_j, r2, v_dot_x, hbar, gradient_factor,
+            staged_inverse_denominator[slot], viscosity);
+        const float mu = gradient_factor != 0.0f ? rates.mu : 0.0f;  // (inside the support)
+        const float force_i = -particle_j.mass * rates.force_factor * gradient_factor;
+        acc_x += force_i * dx;
+        acc_y += force_i * dy;
+        acc_z += force_i * dz;
+        drho_i += rates.density_rate_i;
+        de_i += rates.energy_rate_i;
+        mu_i = mu > mu_i ? mu : mu_i;
+        const float force_j = particle_i.mass * rates.force_factor * gradient_factor;
+        deferred_ax[slot] = force_j * dx;
+        deferred_ay[slot] = force_j * dy;
+        deferred_az[slot] = force_j * dz;
+        deferred_density[slot] = rates.density_rate_j;
+        deferred_energy[slot] = rates.energy_rate_j;
+        deferred_mu[slot] = mu;
+      }
+      AddRowToRecords(chunk.index, n_chunk, deferred_rows, kSums, kMuField, &sums);
     }
-    AddRowToRecords(row_index.data(), n_loop, deferred_rows, kSums, kMuField, &sums);
     sums_i[0] += acc_x;
     sums_i[1] += acc_y;
     sums_i[2] += acc_z;

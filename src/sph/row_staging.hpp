@@ -217,28 +217,25 @@ inline void AddRowToRecords(const std::int32_t* indices, std::int64_t n, const d
 }
 
 // Contiguous per-row buffers: n_fields arrays of the longest row's length rounded up to whole
-// vectors of 32 bytes (4 doubles, 8 floats).
-template <class T>
-class RowBuffersOf {
+// vectors of four.
+class RowBuffers {
  public:
-  static constexpr std::int64_t kLanes = static_cast<std::int64_t>(32 / sizeof(T));
-  RowBuffersOf(const std::vector<std::int64_t>& offsets, int n_fields) {
+  RowBuffers(const std::vector<std::int64_t>& offsets, int n_fields) {
     if (n_fields == 0) return;  // (the path that stages nothing does not pay for the scan)
     std::int64_t longest = 0;
     for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
       longest = std::max(longest, offsets[i + 1] - offsets[i]);
     }
-    stride_ = static_cast<std::size_t>((longest + kLanes - 1) / kLanes * kLanes);
-    storage_.assign(stride_ * static_cast<std::size_t>(n_fields), T(0));
+    stride_ = static_cast<std::size_t>((longest + 3) / 4 * 4);
+    storage_.assign(stride_ * static_cast<std::size_t>(n_fields), 0.0);
   }
-  T* field(int index) { return storage_.data() + stride_ * static_cast<std::size_t>(index); }
+  double* field(int index) { return storage_.data() + stride_ * static_cast<std::size_t>(index); }
   std::size_t stride() const { return stride_; }
 
  private:
   std::size_t stride_ = 0;
-  std::vector<T> storage_;
+  std::vector<double> storage_;
 };
-using RowBuffers = RowBuffersOf<double>;
 
 // The single-precision records of the mixed-precision loop (fluid_rates.hpp FluidPrecision):
 // groups of eight floats, a row staged eight neighbours at a time. The same contract as the

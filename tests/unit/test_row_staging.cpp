@@ -153,11 +153,9 @@ TEST(RowStagingSingle, StagedRowsCopyTheRecords) {
   }
   for (std::size_t n : {0, 1, 7, 8, 9, 16, 41}) {
     const std::vector<std::int32_t> row = RandomRow(count, n, &generator);
-    const std::vector<std::int64_t> offsets = {0, static_cast<std::int64_t>(n)};
-    RowBuffersOf<float> buffers(offsets, kStaged);
-    EXPECT_EQ(buffers.stride() % 8, 0u);
+    std::vector<std::vector<float>> buffers(kStaged, std::vector<float>(n));
     float* rows[kStaged];
-    for (int field = 0; field < kStaged; ++field) rows[field] = buffers.field(field);
+    for (int field = 0; field < kStaged; ++field) rows[field] = buffers[field].data();
     StageRow(records, row.data(), static_cast<std::int64_t>(n), kStaged, rows);
     for (std::size_t k = 0; k < n; ++k) {
       for (int field = 0; field < kStaged; ++field) {
@@ -236,11 +234,10 @@ TEST(RowStagingSingle, RecordUpdatesEqualScalarSumsAndMaxima) {
       row.pop_back();
       while (padded && row.size() % 8 != 0) row.push_back(repeated);
       const std::size_t n = row.size();
-      const std::vector<std::int64_t> offsets = {0, static_cast<std::int64_t>(n)};
-      RowBuffersOf<float> buffers(offsets, 8);
+      std::vector<std::vector<float>> buffers(8, std::vector<float>(n));
       float* rows[8];
       for (int field = 0; field < 8; ++field) {
-        rows[field] = buffers.field(field);
+        rows[field] = buffers[field].data();
         for (std::size_t k = 0; k < n; ++k) rows[field][k] = value(generator);
       }
       AddRowToRecords(row.data(), static_cast<std::int64_t>(n), rows, n_fields, max_field,
