@@ -347,6 +347,15 @@ std::vector<double> FluidSolver::SaveState() const {
 
 void FluidSolver::UpdateSmoothingLengths() {
   const double exponent = 1.0 / particles_.dim;
+  if (particles_.geometry == Geometry::kPlanar && particles_.dim == 3) {
+    const double* __restrict mass = particles_.mass.data();
+    const double* __restrict density = particles_.density.data();
+    double* __restrict h = particles_.smoothing_length.data();
+    for (std::size_t i = 0; i < particles_.n_owned; ++i) {
+      h[i] = options_.h_factor * CubeRoot(mass[i] / density[i]);
+    }
+    return;
+  }
   for (std::size_t i = 0; i < particles_.n_owned; ++i) {
     // the particle's plane volume (its area in r-z, its length in r)
     const double weight =
@@ -707,31 +716,45 @@ PetscErrorCode FluidSolver::StepKickDriftKick(double dt) {
   // a_n), which equals v_n + dt/2 (a_n + a_{n+1}).
   PetscCall(StageBegin(Stage::kIntegration));
   const double half_dt2 = 0.5 * dt * dt;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    p.x[i] += dt * p.vx[i] + half_dt2 * p.ax[i];
-    p.vx[i] += dt * p.ax[i];
-    if (p.dim > 1) {
-      p.y[i] += dt * p.vy[i] + half_dt2 * p.ay[i];
-      p.vy[i] += dt * p.ay[i];
+  // (through raw pointers, field by field: the compiler then keeps the fields apart and
+  // vectorises the updates)
+  double* position[3] = {p.x.data(), p.y.data(), p.z.data()};
+  double* velocity[3] = {p.vx.data(), p.vy.data(), p.vz.data()};
+  const double* acceleration[3] = {p.ax.data(), p.ay.data(), p.az.data()};
+  for (int axis = 0; axis < p.dim; ++axis) {
+    double* __restrict x = position[axis];
+    double* __restrict v = velocity[axis];
+    const double* __restrict a = acceleration[axis];
+    for (std::size_t i = 0; i < p.n_owned; ++i) {
+      x[i] += dt * v[i] + half_dt2 * a[i];
+      v[i] += dt * a[i];
     }
-    if (p.dim > 2) {
-      p.z[i] += dt * p.vz[i] + half_dt2 * p.az[i];
-      p.vz[i] += dt * p.az[i];
-    }
-    p.energy[i] += dt * p.energy_rate[i];
-    if (continuity) p.density[i] += dt * p.density_rate[i];
+  }
+  {
+    double* __restrict energy = p.energy.data();
+    const double* __restrict energy_rate = p.energy_rate.data();
+    for (std::size_t i = 0; i < p.n_owned; ++i) energy[i] += dt * energy_rate[i];
+    double* __restrict density = p.density.data();
+    const double* __restrict density_rate = p.density_rate.data();
+    for (std::size_t i = 0; i < p.n_owned && continuity; ++i) density[i] += dt * density_rate[i];
   }
   if (options_.h_mode == SmoothingLengthMode::kDensity) UpdateSmoothingLengths();
   PetscCall(StageEnd(Stage::kIntegration));
   PetscCall(EvaluateRates(&scratch_));
   PetscCall(StageBegin(Stage::kIntegration));
   const double half_dt = 0.5 * dt;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    p.vx[i] += half_dt * (scratch_.ax[i] - p.ax[i]);
-    if (p.dim > 1) p.vy[i] += half_dt * (scratch_.ay[i] - p.ay[i]);
-    if (p.dim > 2) p.vz[i] += half_dt * (scratch_.az[i] - p.az[i]);
-    p.energy[i] += half_dt * (scratch_.energy_rate[i] - p.energy_rate[i]);
-    if (continuity) p.density[i] += half_dt * (scratch_.density_rate[i] - p.density_rate[i]);
+  const double* new_acceleration[3] = {scratch_.ax.data(), scratch_.ay.data(), scratch_.az.data()};
+  double* values[5] = {p.vx.data(), p.vy.data(), p.vz.data(), p.energy.data(), p.density.data()};
+  const double* old_rates[5] = {p.ax.data(), p.ay.data(), p.az.data(), p.energy_rate.data(),
+                                p.density_rate.data()};
+  const double* new_rates[5] = {new_acceleration[0], new_acceleration[1], new_acceleration[2],
+                                scratch_.energy_rate.data(), scratch_.density_rate.data()};
+  for (int field = 0; field < 5; ++field) {
+    if ((field < 3 && field >= p.dim) || (field == 4 && !continuity)) continue;
+    double* __restrict value = values[field];
+    const double* __restrict old_rate = old_rates[field];
+    const double* __restrict new_rate = new_rates[field];
+    for (std::size_t i = 0; i < p.n_owned; ++i) value[i] += half_dt * (new_rate[i] - old_rate[i]);
   }
   StoreRates(scratch_);
   PetscCall(StageEnd(Stage::kIntegration));
