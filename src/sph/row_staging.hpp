@@ -56,18 +56,18 @@ inline void Transpose4x4(__m256d vectors[4]) {
 #endif
 
 // A row's indices[0, n) to out[0, n) and `pad` to out[n, n_padded) (inline: a library copy
-// call per row costs about as much as the copy).
+// call per row costs about as much as the copy). n <= n_padded.
 inline void CopyPaddedRow(const std::int32_t* indices, std::int64_t n, std::int64_t n_padded,
                           std::int32_t pad, std::int32_t* out) {
   std::int64_t k = 0;
 #if defined(__AVX__)
   for (; k + 8 <= n; k += 8) {
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + k),
-                        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(indices + k)));
+    __m256i block = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(indices + k));
+    asm("" : "+x"(block));  // (opaque to GCC, which would turn the loop into a memcpy call)
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + k), block);
   }
 #endif
-  for (; k < n; ++k) out[k] = indices[k];
-  for (; k < n_padded; ++k) out[k] = pad;
+  for (; k < n_padded; ++k) out[k] = k < n ? indices[k] : pad;  // (a select: not a memcpy)
 }
 
 // Copies field f of the records of indices[0, n) to rows[f][0, n) for every field f.
