@@ -26,10 +26,10 @@ struct Domain::GhostPlan {
   std::vector<std::vector<std::int32_t>> send_transform;  // per destination: transform codes
   // per destination: the entries m whose transform is a translation (AddGhostsToSources)
   std::vector<std::vector<std::size_t>> translated;
-  std::vector<int> send_count, recv_count;                // per rank
-  std::vector<std::size_t> recv_first;                    // per source: first ghost (from n_owned)
-  std::vector<std::int32_t> ghost_transform;              // per ghost
-  std::vector<std::size_t> send_offset, recv_offset;      // byte offsets, per rank
+  std::vector<int> send_count, recv_count;            // per rank
+  std::vector<std::size_t> recv_first;                // per source: first ghost (from n_owned)
+  std::vector<std::int32_t> ghost_transform;          // per ghost
+  std::vector<std::size_t> send_offset, recv_offset;  // byte offsets, per rank
   std::vector<char> send_buffer, recv_buffer;
   std::vector<double> reverse_send, reverse_recv;  // AddGhostsToSources
   std::vector<MPI_Request> requests;
