@@ -308,7 +308,6 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
   double* __restrict deferred_radial = deferred_rows[kWeighted ? 7 : 0];
   double* __restrict deferred_correction_x = deferred_rows[kWeighted ? 8 : 0];
   double* __restrict deferred_correction_y = deferred_rows[kWeighted ? 9 : 0];
-  auto Inside = [](double r2, double hbar) { return InsideSupport(r2, hbar); };
   auto GeometryOf = [sigma, &viscosity](double r2, double hbar, bool inside, double density_i,
                                         double density_j) {
     return PairGeometryOf<kType, kDim>(r2, hbar, inside, density_i, density_j, sigma,
@@ -342,7 +341,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
         const double r2 = dx * dx + dy * dy + dz * dz;
         const double hbar = 0.5 * (hi + staged_h[slot]);
         const PairGeometry<double> geometry =
-            GeometryOf(r2, hbar, Inside(r2, hbar), particle_i.density, staged_density[slot]);
+            GeometryOf(r2, hbar, InsideSupport(r2, hbar), particle_i.density, staged_density[slot]);
         staged_gradient_factor[slot] = geometry.gradient_factor;
         staged_inverse_denominator[slot] = geometry.inverse_denominator;
         staged_inverse[slot] = geometry.inverse;
@@ -358,7 +357,7 @@ void FluidRatesLoop(const Particles& particles, const NeighbourList& list,
       const double dz = zi - (kStage ? staged_z[slot] : p.z[j]);
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double hbar = 0.5 * (hi + (kStage ? staged_h[slot] : p.h[j]));
-      const bool inside = Inside(r2, hbar);
+      const bool inside = InsideSupport(r2, hbar);
       const PairParticle particle_j{kStage ? staged_mass[slot] : mass[j],
                                     kStage ? staged_density[slot] : p.density[j],
                                     p.pressure[j],
@@ -865,16 +864,22 @@ void ComputeFluidRates(const Particles& particles, const NeighbourList& list, Ke
                        const ViscosityParameters& viscosity, FluidRates* rates, PairForm form,
                        AxisForm axis_form, FluidPrecision precision) {
   const std::size_t n = particles.size();
-  if (precision == FluidPrecision::kMixed) {
-    if (!MixedPrecisionApplies(particles, list, viscosity, form)) {
-      throw std::invalid_argument(
-          "ComputeFluidRates: the mixed-precision loop needs a half list, the planar geometry, "
-          "the standard pair form, no artificial heat and no viscosity switch");
-    }
-    for (auto* field : {&rates->ax, &rates->ay, &rates->az, &rates->density_rate,
-                        &rates->energy_rate, &rates->max_mu}) {
+  const bool mixed = precision == FluidPrecision::kMixed;
+  if (mixed && !MixedPrecisionApplies(particles, list, viscosity, form)) {
+    throw std::invalid_argument(
+        "ComputeFluidRates: the mixed-precision loop needs a half list, the planar geometry, the "
+        "standard pair form, no artificial heat and no viscosity switch");
+  }
+  const bool written_whole = mixed || SumsInRecords(list.half);
+  for (auto* field : {&rates->ax, &rates->ay, &rates->az, &rates->density_rate, &rates->energy_rate,
+                      &rates->max_mu}) {
+    if (written_whole) {
       field->resize(n);
+    } else {
+      field->assign(n, 0.0);
     }
+  }
+  if (mixed) {
     const int dim = particles.dim;
     if (kernel == KernelType::kCubicSpline) {
       if (dim == 1)
@@ -892,15 +897,6 @@ void ComputeFluidRates(const Particles& particles, const NeighbourList& list, Ke
         MixedPrecisionRatesLoop<KernelType::kWendlandC2, 3>(particles, list, viscosity, rates);
     }
     return;
-  }
-  const bool written_whole = SumsInRecords(list.half);
-  for (auto* field : {&rates->ax, &rates->ay, &rates->az, &rates->density_rate, &rates->energy_rate,
-                      &rates->max_mu}) {
-    if (written_whole) {
-      field->resize(n);
-    } else {
-      field->assign(n, 0.0);
-    }
   }
   GeometryTerms terms;
   if (form == PairForm::kVolume) {

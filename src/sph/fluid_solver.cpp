@@ -346,27 +346,18 @@ std::vector<double> FluidSolver::SaveState() const {
 }
 
 void FluidSolver::UpdateSmoothingLengths() {
-  const double exponent = 1.0 / particles_.dim;
-  if (particles_.geometry == Geometry::kPlanar && particles_.dim == 3) {
-    const double* __restrict mass = particles_.mass.data();
-    const double* __restrict density = particles_.density.data();
-    double* __restrict h = particles_.smoothing_length.data();
-    for (std::size_t i = 0; i < particles_.n_owned; ++i) {
-      h[i] = options_.h_factor * CubeRoot(mass[i] / density[i]);
-    }
-    return;
-  }
+  const double* __restrict x = particles_.x.data();
+  const double* __restrict mass = particles_.mass.data();
+  const double* __restrict density = particles_.density.data();
+  double* __restrict h = particles_.smoothing_length.data();
   for (std::size_t i = 0; i < particles_.n_owned; ++i) {
     // the particle's plane volume (its area in r-z, its length in r)
-    const double weight =
-        GeometryWeight(particles_.geometry, particles_.x[i], particles_.smoothing_length[i]);
-    const double volume = weight * particles_.mass[i] / particles_.density[i];
-    particles_.smoothing_length[i] =
-        options_.h_factor * (particles_.dim == 1
-                                 ? volume
-                                 : (particles_.dim == 2 ? std::sqrt(volume) : CubeRoot(volume)));
+    const double weight = GeometryWeight(particles_.geometry, x[i], h[i]);
+    const double volume = weight * mass[i] / density[i];
+    h[i] = options_.h_factor * (particles_.dim == 1   ? volume
+                                : particles_.dim == 2 ? std::sqrt(volume)
+                                                      : CubeRoot(volume));
   }
-  (void)exponent;
 }
 
 PetscErrorCode FluidSolver::SetupMaterials(const materials::MaterialLibrary* materials) {
@@ -734,20 +725,21 @@ PetscErrorCode FluidSolver::StepKickDriftKick(double dt) {
     double* __restrict energy = p.energy.data();
     const double* __restrict energy_rate = p.energy_rate.data();
     for (std::size_t i = 0; i < p.n_owned; ++i) energy[i] += dt * energy_rate[i];
-    double* __restrict density = p.density.data();
-    const double* __restrict density_rate = p.density_rate.data();
-    for (std::size_t i = 0; i < p.n_owned && continuity; ++i) density[i] += dt * density_rate[i];
+    if (continuity) {
+      double* __restrict density = p.density.data();
+      const double* __restrict density_rate = p.density_rate.data();
+      for (std::size_t i = 0; i < p.n_owned; ++i) density[i] += dt * density_rate[i];
+    }
   }
   if (options_.h_mode == SmoothingLengthMode::kDensity) UpdateSmoothingLengths();
   PetscCall(StageEnd(Stage::kIntegration));
   PetscCall(EvaluateRates(&scratch_));
   PetscCall(StageBegin(Stage::kIntegration));
   const double half_dt = 0.5 * dt;
-  const double* new_acceleration[3] = {scratch_.ax.data(), scratch_.ay.data(), scratch_.az.data()};
   double* values[5] = {p.vx.data(), p.vy.data(), p.vz.data(), p.energy.data(), p.density.data()};
   const double* old_rates[5] = {p.ax.data(), p.ay.data(), p.az.data(), p.energy_rate.data(),
                                 p.density_rate.data()};
-  const double* new_rates[5] = {new_acceleration[0], new_acceleration[1], new_acceleration[2],
+  const double* new_rates[5] = {scratch_.ax.data(), scratch_.ay.data(), scratch_.az.data(),
                                 scratch_.energy_rate.data(), scratch_.density_rate.data()};
   for (int field = 0; field < 5; ++field) {
     if ((field < 3 && field >= p.dim) || (field == 4 && !continuity)) continue;
