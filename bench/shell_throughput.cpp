@@ -14,11 +14,11 @@ static PetscErrorCode RunBenchmark() {
   PetscCall(PetscOptionsInt("-cells", "Cells per plate side", nullptr, cells, &cells, nullptr));
   PetscCall(PetscOptionsInt("-steps", "Time steps to time", nullptr, steps, &steps, nullptr));
   PetscOptionsEnd();
-  const std::string text = "-fem_plate_cells " + std::to_string(cells) + "," +
+  const std::string text = "-shell_plate_cells " + std::to_string(cells) + "," +
                            std::to_string(cells) +
-                           " -fem_part_plate_thickness 0.005 -fem_initial_velocity 0,0,50"
-                           " -fem_bc_edge_xmin clamped -fem_bc_edge_xmax clamped"
-                           " -fem_bc_edge_ymin clamped -fem_bc_edge_ymax clamped";
+                           " -shell_part_plate_thickness 0.005 -shell_initial_velocity 0,0,50"
+                           " -shell_bc_edge_xmin clamped -shell_bc_edge_xmax clamped"
+                           " -shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped";
   PetscCall(PetscOptionsInsertString(nullptr, text.c_str()));
   undex::fem::ShellSettings settings;
   PetscCall(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings));

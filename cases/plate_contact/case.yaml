@@ -17,7 +17,7 @@ sph:
   dx: 0.006
   density: continuity
   sponge_width: 0.03
-fem:
+shell:
   plate_cells: 40,40
   part_plate_thickness: 0.003
   part_plate_material: steel

@@ -51,7 +51,7 @@ def main():
         out = os.path.join(ROOT, "out", f"plate_contact_{level:g}mm")
         command = ["mpiexec", "-n", str(args.ranks), "--oversubscribe", args.undex,
                    "-options_file", os.path.join(HERE, "case.yaml"), "-sph_dx", str(dx),
-                   "-sph_sponge_width", str(5 * dx), "-fem_plate_cells", f"{cells},{cells}",
+                   "-sph_sponge_width", str(5 * dx), "-shell_plate_cells", f"{cells},{cells}",
                    "-output_dir", out, "-progress_interval", "30"]
         print(" ".join(command), flush=True)
         subprocess.run(command, check=True)

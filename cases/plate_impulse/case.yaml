@@ -3,12 +3,12 @@
 # is compared with Jones' rigid-plastic estimate in README.md.
 scene: shell
 end_time: 0.004
-fem:
+shell:
   plate_size: 0.5,0.5
   plate_cells: 24,24
   part_plate_thickness: 0.005
   part_plate_material: steel
-  shell_nip: 5
+  nip: 5
   initial_velocity: 0,0,50
   bc_edge_xmin: clamped
   bc_edge_xmax: clamped

@@ -35,8 +35,8 @@ constexpr const char* kDefaultSceneOptions[][2] = {
     {"-sph_dx", "0.006"},
     {"-sph_density", "continuity"},
     {"-sph_sponge_width", "0.03"},
-    {"-fem_plate_cells", "40,40"},
-    {"-fem_part_plate_thickness", "0.003"},
+    {"-shell_plate_cells", "40,40"},
+    {"-shell_part_plate_thickness", "0.003"},
     {"-end_time", "4e-4"},
     {"-output_interval", "2e-5"}};
 

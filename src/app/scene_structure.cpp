@@ -59,11 +59,12 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
   PetscCall(ReadCouplingOptions(comm, &options_));
   PetscCall(fem::ReadShellSettings(comm, &settings_, materials));
   // The scene places the plate: its geometry options would be ignored.
-  std::vector<const char*> placed = {"-fem_plate_size", "-fem_plate_origin", "-fem_plate_axis_u",
-                                     "-fem_plate_axis_v", "-fem_monitor_point"};
+  std::vector<const char*> placed = {"-shell_plate_size", "-shell_plate_origin",
+                                     "-shell_plate_axis_u", "-shell_plate_axis_v",
+                                     "-shell_monitor_point"};
   if (reference.plate.cells[0] > 0) {
-    placed.push_back("-fem_plate_cells");
-    placed.push_back("-fem_plate_elements");
+    placed.push_back("-shell_plate_cells");
+    placed.push_back("-shell_plate_elements");
   }
   for (const char* option : placed) {
     PetscBool given = PETSC_FALSE;
@@ -79,15 +80,15 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
              scene->name.c_str());
   const bool mesh = !settings_.mesh_file.empty();
   PetscCheck(!mesh || reference.accepts_mesh, comm, PETSC_ERR_USER_INPUT,
-             "-fem_mesh is not allowed in scene '%s': the scene places the built-in plate",
+             "-shell_mesh is not allowed in scene '%s': the scene places the built-in plate",
              scene->name.c_str());
   PetscCheck(!mesh || reference.wetted_sides.size() == 1, comm, PETSC_ERR_USER_INPUT,
-             "-plate_backing is not allowed with -fem_mesh in scene '%s': the backing is placed "
+             "-plate_backing is not allowed with -shell_mesh in scene '%s': the backing is placed "
              "behind the built-in plate (use -plate_backing void)",
              scene->name.c_str());
   // The scene's plate: its (first) wetted face on the scene's plane, the mid-surface half the
   // thickness behind it.
-  // (cell counts of 0: the user's -fem_plate_cells)
+  // (cell counts of 0: the user's -shell_plate_cells)
   const PetscInt cells[2] = {settings_.plate.cells[0], settings_.plate.cells[1]};
   settings_.plate = reference.plate;
   for (int k = 0; k < 2; ++k)
@@ -107,7 +108,7 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
   }
   symmetry_factor_ = std::pow(2.0, reference.symmetry_planes);
   mirrored_axes_ = reference.mirrored_axes;
-  // (a Gmsh mesh's boundary sets are its own: the user's -fem_bc_<set> hold it)
+  // (a Gmsh mesh's boundary sets are its own: the user's -shell_bc_<set> hold it)
   std::vector<std::pair<std::string, std::array<bool, 6>>> fixed;
   if (!mesh) fixed = reference.fixed_dofs;
   fixed.insert(fixed.end(), settings_.fixed_dofs.begin(), settings_.fixed_dofs.end());
@@ -216,16 +217,17 @@ PetscErrorCode SceneStructure::CheckMeshOnPlate(MPI_Comm comm, const FluidScene&
                       owner ? values[1] : 0.0, owner ? values[2] : 0.0};
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, report, 4, MPI_DOUBLE, MPI_SUM, comm_));
   const std::string& file = settings_.mesh_file;
-  PetscCheck(report[0] != 1.0, comm, PETSC_ERR_USER_INPUT,
-             "-fem_mesh %s: cell %ld is off the plate's plane: its corners must lie %g m from the "
-             "wetted face (half the thickness %g m behind it), one lies %g m from it",
-             file.c_str(), first, report[2], report[3], report[1]);
+  PetscCheck(
+      report[0] != 1.0, comm, PETSC_ERR_USER_INPUT,
+      "-shell_mesh %s: cell %ld is off the plate's plane: its corners must lie %g m from the "
+      "wetted face (half the thickness %g m behind it), one lies %g m from it",
+      file.c_str(), first, report[2], report[3], report[1]);
   PetscCheck(report[0] != 2.0, comm, PETSC_ERR_USER_INPUT,
-             "-fem_mesh %s: cell %ld is not flat on the plate's plane (its normal's cosine to "
+             "-shell_mesh %s: cell %ld is not flat on the plate's plane (its normal's cosine to "
              "the plate's is %g)",
              file.c_str(), first, report[1]);
   PetscCheck(report[0] != 3.0, comm, PETSC_ERR_USER_INPUT,
-             "-fem_mesh %s: cell %ld (centroid x = %g, y = %g) lies outside the water box's top "
+             "-shell_mesh %s: cell %ld (centroid x = %g, y = %g) lies outside the water box's top "
              "face [%g, %g] x [%g, %g]: it has no fluid below it",
              file.c_str(), first, report[1], report[2], domain.lower[0], domain.upper[0],
              domain.lower[1], domain.upper[1]);
@@ -233,7 +235,7 @@ PetscErrorCode SceneStructure::CheckMeshOnPlate(MPI_Comm comm, const FluidScene&
                          orientation == -1 || orientation == 2};
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, orientations, 2, MPI_INT, MPI_MAX, comm_));
   PetscCheck(!(orientations[0] && orientations[1]), comm, PETSC_ERR_USER_INPUT,
-             "-fem_mesh %s: its cells are not all oriented alike (some normals point along the "
+             "-shell_mesh %s: its cells are not all oriented alike (some normals point along the "
              "plate's normal, some against it): orient the surface consistently",
              file.c_str());
   // The wetted side relative to each cell's own normal (the glue's sides are the cells').

@@ -106,7 +106,7 @@ class SceneStructure {
   double area_ = 0.0;             // wetted area of the plate (one side)
   double symmetry_factor_ = 1.0;  // the whole plate over the modelled part
   bool two_sided_ = false;
-  // A Gmsh plate (-fem_mesh) in a scene that takes one: every cell flat on the scene's plate
+  // A Gmsh plate (-shell_mesh) in a scene that takes one: every cell flat on the scene's plate
   // plane, at the wetted face plus half its thickness, over the fluid's box, all oriented alike;
   // flips *wetted_sides where the cells' normals point against the plate's. Collective.
   PetscErrorCode CheckMeshOnPlate(MPI_Comm comm, const FluidScene& scene,

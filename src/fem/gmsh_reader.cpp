@@ -291,14 +291,15 @@ PetscErrorCode ScanGmshGroups(MPI_Comm comm, const std::string& file,
     }
   }
   PetscCall(BroadcastString(comm, &error));
-  PetscCheck(error.empty(), comm, PETSC_ERR_FILE_UNEXPECTED, "-fem_mesh %s: %s", file.c_str(),
+  PetscCheck(error.empty(), comm, PETSC_ERR_FILE_UNEXPECTED, "-shell_mesh %s: %s", file.c_str(),
              error.c_str());
   PetscCall(BroadcastString(comm, &parts));
   PetscCall(BroadcastString(comm, &sets));
   *part_names = SplitLines(parts);
   *set_names = SplitLines(sets);
   PetscCheck(!part_names->empty(), comm, PETSC_ERR_USER_INPUT,
-             "-fem_mesh %s: no surface Physical group (each shell part must be one)", file.c_str());
+             "-shell_mesh %s: no surface Physical group (each shell part must be one)",
+             file.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -374,7 +375,7 @@ PetscErrorCode CreateGmshMesh(MPI_Comm comm, const std::string& file,
     }
   }
   PetscCall(BroadcastString(comm, &error));
-  PetscCheck(error.empty(), comm, PETSC_ERR_FILE_UNEXPECTED, "-fem_mesh %s: %s", file.c_str(),
+  PetscCheck(error.empty(), comm, PETSC_ERR_FILE_UNEXPECTED, "-shell_mesh %s: %s", file.c_str(),
              error.c_str());
   const PetscInt n_cells = static_cast<PetscInt>(cell_parts.size());
   PetscCall(CreateShellPlex(comm, cell_offsets, cell_vertices, coordinates, dm));

@@ -203,7 +203,7 @@ PetscErrorCode ShellSolver::ReadCheckpoint(hid_t file, const std::string& path) 
                   same_type && !dims.empty() && dims[0] == rows;
     if (shaped) shaped = columns == 0 ? dims.size() == 1 : dims.size() == 2 && dims[1] == columns;
     PetscCheck(shaped, comm_, PETSC_ERR_FILE_UNEXPECTED,
-               "-restart %s: shell dataset %s is missing or mis-shaped (other -fem_shell_nip?)",
+               "-restart %s: shell dataset %s is missing or mis-shaped (other -shell_nip?)",
                file_name, name);
     PetscFunctionReturn(0);
   };

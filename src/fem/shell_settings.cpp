@@ -1,4 +1,5 @@
-// The -fem_* options of the shell solver (its parts' materials come from the material library,
+// The shell options: the structure (-shell_*, read by either shell solver) and the FEM solver's
+// own numerics (-fem_*) (its parts' materials come from the material library,
 // materials/material_library.hpp).
 #include <algorithm>
 #include <cmath>
@@ -35,7 +36,7 @@ PetscErrorCode ParseBoundaryCondition(MPI_Comm comm, const std::string& set_name
     const bool x_edge = set_name == "edge_xmin" || set_name == "edge_xmax";
     const bool y_edge = set_name == "edge_ymin" || set_name == "edge_ymax";
     PetscCheck(x_edge || y_edge, comm, PETSC_ERR_USER_INPUT,
-               "-fem_bc_%s symmetry: the plane is only known for the built-in plate's edges; "
+               "-shell_bc_%s symmetry: the plane is only known for the built-in plate's edges; "
                "give the dofs instead (e.g. ux,ry,rz)",
                set_name.c_str());
     // Mirror plane normal to the plate's local x (or y): no normal displacement, no rotation
@@ -55,7 +56,7 @@ PetscErrorCode ParseBoundaryCondition(MPI_Comm comm, const std::string& set_name
         }
       }
       PetscCheck(known, comm, PETSC_ERR_USER_INPUT,
-                 "-fem_bc_%s = %s is not allowed: must be clamped, simply_supported, symmetry or "
+                 "-shell_bc_%s = %s is not allowed: must be clamped, simply_supported, symmetry or "
                  "a list of ux,uy,uz,rx,ry,rz",
                  set_name.c_str(), text.c_str());
     }
@@ -70,8 +71,8 @@ std::string JoinNames(const std::vector<std::string>& names) {
   return text.empty() ? std::string("none") : text;
 }
 
-// An option -fem_bc_<set>[_velocity] or -fem_part_<part>_thickness|_material whose name is not a
-// boundary set or part of the mesh gets a line naming it and the known ones (instead of the
+// An option -shell_bc_<set>[_velocity] or -shell_part_<part>_thickness|_material whose name is not
+// a boundary set or part of the mesh gets a line naming it and the known ones (instead of the
 // generic unused-option error). Collective (every rank sees the same options).
 PetscErrorCode CheckSetAndPartNames(MPI_Comm comm, const ShellSettings& settings) {
   char* all_options = nullptr;
@@ -90,21 +91,21 @@ PetscErrorCode CheckSetAndPartNames(MPI_Comm comm, const ShellSettings& settings
   };
   std::string token;
   while (stream >> token) {
-    if (token.rfind("-fem_point_load_", 0) == 0) {
-      const std::string set_name = token.substr(16);
+    if (token.rfind("-shell_point_load_", 0) == 0) {
+      const std::string set_name = token.substr(18);
       PetscCheck(known(settings.set_names, set_name), comm, PETSC_ERR_USER_INPUT,
                  "%s: no boundary set named %s (the mesh has %s)", token.c_str(), set_name.c_str(),
                  JoinNames(settings.set_names).c_str());
-    } else if (token.rfind("-fem_bc_", 0) == 0) {
-      std::string set_name = token.substr(8);
-      // -fem_bc_<set>_velocity, unless <set>_velocity is itself a set.
+    } else if (token.rfind("-shell_bc_", 0) == 0) {
+      std::string set_name = token.substr(10);
+      // -shell_bc_<set>_velocity, unless <set>_velocity is itself a set.
       if (ends_with(set_name, "_velocity") && !known(settings.set_names, set_name))
         set_name.resize(set_name.size() - 9);
       PetscCheck(known(settings.set_names, set_name), comm, PETSC_ERR_USER_INPUT,
                  "%s: no boundary set named %s (the mesh has %s)", token.c_str(), set_name.c_str(),
                  JoinNames(settings.set_names).c_str());
-    } else if (token.rfind("-fem_part_", 0) == 0) {
-      std::string part_name = token.substr(10);
+    } else if (token.rfind("-shell_part_", 0) == 0) {
+      std::string part_name = token.substr(12);
       for (const char* suffix : {"_thickness", "_material"})
         if (ends_with(part_name, suffix)) part_name.resize(part_name.size() - std::strlen(suffix));
       PetscCheck(known(part_names, part_name), comm, PETSC_ERR_USER_INPUT,
@@ -132,24 +133,18 @@ static PetscErrorCode CheckListLength(MPI_Comm comm, const char* option, PetscBo
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
-                                 materials::MaterialLibrary* library) {
+PetscErrorCode ReadShellStructure(MPI_Comm comm, ShellSettings* settings,
+                                  materials::MaterialLibrary* library) {
   char buffer[PETSC_MAX_PATH_LEN];
   PetscBool found;
   PetscFunctionBeginUser;
-  PetscOptionsBegin(comm, "fem_", "FEM shell solver", nullptr);
-  PetscInt analysis = 0;
-  PetscCall(PetscOptionsEList("-analysis", "Analysis type", nullptr, kAnalysisNames, 3,
-                              kAnalysisNames[0], &analysis, nullptr));
-  settings->analysis = analysis == 2   ? ShellAnalysis::kStatic
-                       : analysis == 1 ? ShellAnalysis::kImplicit
-                                       : ShellAnalysis::kExplicit;
+  PetscOptionsBegin(comm, "shell_", "Shell structure (either shell solver)", nullptr);
   PetscCall(PetscOptionsString("-mesh", "Gmsh .msh file of the shell (default: built-in plate)",
                                nullptr, "", buffer, sizeof(buffer), &found));
   if (found) settings->mesh_file = buffer;
   if (!settings->mesh_file.empty()) {
     FILE* mesh = std::fopen(settings->mesh_file.c_str(), "r");
-    PetscCheck(mesh, comm, PETSC_ERR_FILE_OPEN, "-fem_mesh %s: cannot open the file",
+    PetscCheck(mesh, comm, PETSC_ERR_FILE_OPEN, "-shell_mesh %s: cannot open the file",
                settings->mesh_file.c_str());
     std::fclose(mesh);
   }
@@ -166,11 +161,11 @@ PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
   PetscBool list_set = PETSC_FALSE;
   PetscCall(PetscOptionsRealArray("-plate_size", "Built-in plate side lengths a,b [m]", nullptr,
                                   settings->plate.size, &n, &list_set));
-  PetscCall(CheckListLength(comm, "-fem_plate_size", list_set, n, 2, "a,b"));
+  PetscCall(CheckListLength(comm, "-shell_plate_size", list_set, n, 2, "a,b"));
   n = 2;
   PetscCall(PetscOptionsIntArray("-plate_cells", "Built-in plate cells nx,ny", nullptr,
                                  settings->plate.cells, &n, &list_set));
-  PetscCall(CheckListLength(comm, "-fem_plate_cells", list_set, n, 2, "nx,ny"));
+  PetscCall(CheckListLength(comm, "-shell_plate_cells", list_set, n, 2, "nx,ny"));
   PetscInt plate_elements = settings->plate.triangles ? 1 : 0;
   PetscCall(PetscOptionsEList(
       "-plate_elements", "Built-in plate elements (triangle: each quad split in two)", nullptr,
@@ -179,15 +174,15 @@ PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
   n = 3;
   PetscCall(PetscOptionsRealArray("-plate_origin", "Built-in plate corner x,y,z [m]", nullptr,
                                   settings->plate.origin, &n, &list_set));
-  PetscCall(CheckListLength(comm, "-fem_plate_origin", list_set, n, 3, "x,y,z"));
+  PetscCall(CheckListLength(comm, "-shell_plate_origin", list_set, n, 3, "x,y,z"));
   n = 3;
   PetscCall(PetscOptionsRealArray("-plate_axis_u", "Built-in plate first side direction", nullptr,
                                   settings->plate.axis_u, &n, &list_set));
-  PetscCall(CheckListLength(comm, "-fem_plate_axis_u", list_set, n, 3, "x,y,z"));
+  PetscCall(CheckListLength(comm, "-shell_plate_axis_u", list_set, n, 3, "x,y,z"));
   n = 3;
   PetscCall(PetscOptionsRealArray("-plate_axis_v", "Built-in plate second side direction", nullptr,
                                   settings->plate.axis_v, &n, &list_set));
-  PetscCall(CheckListLength(comm, "-fem_plate_axis_v", list_set, n, 3, "x,y,z"));
+  PetscCall(CheckListLength(comm, "-shell_plate_axis_v", list_set, n, 3, "x,y,z"));
   for (ShellPart& part : settings->parts) {
     const std::string thickness_option = "-part_" + part.name + "_thickness";
     const std::string material_option = "-part_" + part.name + "_material";
@@ -197,10 +192,155 @@ PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
                                  part.material_name.c_str(), buffer, sizeof(buffer), &found));
     if (found) part.material_name = buffer;
   }
-  PetscCall(PetscOptionsInt("-shell_nip", "Gauss points through the thickness", nullptr,
+  PetscCall(PetscOptionsInt("-nip", "Stress points through the thickness", nullptr,
                             settings->n_thickness_points, &settings->n_thickness_points, nullptr));
   PetscCall(PetscOptionsReal("-shear_correction", "Transverse shear correction factor", nullptr,
                              settings->shear_correction, &settings->shear_correction, nullptr));
+  PetscCall(PetscOptionsReal("-pressure", "Pressure along the element normal [Pa]", nullptr,
+                             settings->pressure, &settings->pressure, nullptr));
+  PetscInt history = static_cast<PetscInt>(settings->pressure_history);
+  PetscCall(PetscOptionsEList("-pressure_history", "Time function of the pressure", nullptr,
+                              kPressureNames, 3, kPressureNames[history], &history, nullptr));
+  settings->pressure_history = static_cast<PressureHistory>(history);
+  PetscCall(PetscOptionsReal("-pressure_time", "Ramp time, or decay time theta [s]", nullptr,
+                             settings->pressure_time, &settings->pressure_time, nullptr));
+  PetscInt profile = static_cast<PetscInt>(settings->pressure_profile);
+  PetscCall(PetscOptionsEList("-pressure_profile",
+                              "Spatial shape of the pressure: uniform, or gaussian "
+                              "exp(-|x - centre|^2 / radius^2)",
+                              nullptr, kProfileNames, 2, kProfileNames[profile], &profile,
+                              nullptr));
+  settings->pressure_profile = static_cast<PressureProfile>(profile);
+  for (int d = 0; d < 3; ++d)
+    settings->pressure_centre[d] = settings->plate.origin[d] +
+                                   0.5 * settings->plate.size[0] * settings->plate.axis_u[d] +
+                                   0.5 * settings->plate.size[1] * settings->plate.axis_v[d];
+  n = 3;
+  PetscCall(PetscOptionsRealArray("-pressure_centre",
+                                  "Centre x,y,z of the gaussian pressure [m] (default: plate "
+                                  "centre)",
+                                  nullptr, settings->pressure_centre, &n, nullptr));
+  PetscCall(PetscOptionsReal("-pressure_radius", "Radius r of the gaussian pressure [m]", nullptr,
+                             settings->pressure_radius, &settings->pressure_radius, nullptr));
+  n = 3;
+  PetscCall(PetscOptionsRealArray("-area_load", "Load per unit area fx,fy,fz [Pa]", nullptr,
+                                  settings->area_load, &n, nullptr));
+  n = 3;
+  PetscCall(PetscOptionsRealArray("-initial_velocity", "Initial velocity vx,vy,vz [m/s]", nullptr,
+                                  settings->initial_velocity, &n, nullptr));
+  PetscCall(PetscOptionsReal("-damping", "Mass-proportional damping [1/s]", nullptr,
+                             settings->damping, &settings->damping, nullptr));
+  // Default monitor point: the plate centre.
+  for (int d = 0; d < 3; ++d)
+    settings->monitor_point[d] = settings->plate.origin[d] +
+                                 0.5 * settings->plate.size[0] * settings->plate.axis_u[d] +
+                                 0.5 * settings->plate.size[1] * settings->plate.axis_v[d];
+  n = 3;
+  PetscCall(PetscOptionsRealArray("-monitor_point", "Point whose displacement is recorded", nullptr,
+                                  settings->monitor_point, &n, nullptr));
+  settings->fixed_dofs.clear();
+  settings->prescribed_velocities.clear();
+  settings->point_loads.clear();
+  for (const std::string& set_name : settings->set_names) {
+    const std::string option = "-bc_" + set_name;
+    PetscCall(PetscOptionsString(option.c_str(),
+                                 "Fixed dofs: clamped|simply_supported|symmetry|ux,uy,uz,rx,ry,rz",
+                                 nullptr, "", buffer, sizeof(buffer), &found));
+    if (found && buffer[0]) {
+      std::array<bool, 6> fixed;
+      PetscCall(ParseBoundaryCondition(comm, set_name, buffer, &fixed));
+      settings->fixed_dofs.emplace_back(set_name, fixed);
+    }
+    const std::string velocity_option = "-bc_" + set_name + "_velocity";
+    std::array<double, 3> velocity = {0.0, 0.0, 0.0};
+    PetscInt n_components = 3;
+    PetscCall(PetscOptionsRealArray(
+        velocity_option.c_str(), "Prescribed velocity vx,vy,vz of the set [m/s] (fixes ux,uy,uz)",
+        nullptr, velocity.data(), &n_components, &found));
+    if (found) {
+      PetscCheck(n_components == 3, comm, PETSC_ERR_USER_INPUT,
+                 "-shell_bc_%s_velocity needs three components vx,vy,vz", set_name.c_str());
+      settings->prescribed_velocities.emplace_back(set_name, velocity);
+    }
+    const std::string load_option = "-point_load_" + set_name;
+    std::array<double, 3> force = {0.0, 0.0, 0.0};
+    n_components = 3;
+    PetscCall(PetscOptionsRealArray(load_option.c_str(),
+                                    "Force fx,fy,fz [N] on every node of the set (a point load on "
+                                    "a one-node set)",
+                                    nullptr, force.data(), &n_components, &found));
+    if (found) {
+      PetscCheck(n_components == 3, comm, PETSC_ERR_USER_INPUT,
+                 "-shell_point_load_%s needs three components fx,fy,fz", set_name.c_str());
+      settings->point_loads.emplace_back(set_name, force);
+    }
+  }
+  PetscOptionsEnd();
+  PetscCall(CheckSetAndPartNames(comm, *settings));
+
+  PetscCheck(settings->plate.size[0] > 0.0 && settings->plate.size[1] > 0.0, comm,
+             PETSC_ERR_USER_INPUT, "-shell_plate_size = %g,%g is not allowed: must be > 0",
+             settings->plate.size[0], settings->plate.size[1]);
+  PetscCheck(settings->plate.cells[0] > 0 && settings->plate.cells[1] > 0, comm,
+             PETSC_ERR_USER_INPUT, "-shell_plate_cells = %d,%d is not allowed: must be >= 1",
+             (int)settings->plate.cells[0], (int)settings->plate.cells[1]);
+  // (about 2.5 kB a cell with 5 points through the thickness: the limit is some 25 GB)
+  constexpr double kMaxPlateCells = 1e7;
+  PetscCheck(
+      static_cast<double>(settings->plate.cells[0]) * settings->plate.cells[1] <= kMaxPlateCells,
+      comm, PETSC_ERR_USER_INPUT,
+      "-shell_plate_cells = %d,%d is not allowed: %g cells, more than the %g a run may hold",
+      (int)settings->plate.cells[0], (int)settings->plate.cells[1],
+      static_cast<double>(settings->plate.cells[0]) * settings->plate.cells[1], kMaxPlateCells);
+  for (const ShellPart& part : settings->parts)
+    PetscCheck(part.thickness > 0.0, comm, PETSC_ERR_USER_INPUT,
+               "-shell_part_%s_thickness = %g is not allowed: must be > 0", part.name.c_str(),
+               part.thickness);
+  PetscCheck(settings->n_thickness_points >= 1 && settings->n_thickness_points <= 20, comm,
+             PETSC_ERR_USER_INPUT, "-shell_nip = %d is not allowed: must be in 1..20",
+             (int)settings->n_thickness_points);
+  PetscCheck(
+      settings->pressure_history == PressureHistory::kConstant || settings->pressure_time > 0.0,
+      comm, PETSC_ERR_USER_INPUT,
+      "-shell_pressure_time = %g is not allowed: must be > 0 for -shell_pressure_history %s",
+      settings->pressure_time, kPressureNames[static_cast<int>(settings->pressure_history)]);
+  PetscCheck(
+      settings->pressure_profile == PressureProfile::kUniform || settings->pressure_radius > 0.0,
+      comm, PETSC_ERR_USER_INPUT,
+      "-shell_pressure_radius = %g is not allowed: must be > 0 for -shell_pressure_profile "
+      "gaussian",
+      settings->pressure_radius);
+  // Unit axes of the built-in plate.
+  for (double* axis : {settings->plate.axis_u, settings->plate.axis_v}) {
+    const double norm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    PetscCheck(norm > 0.0, comm, PETSC_ERR_USER_INPUT,
+               "-shell_plate_axis_u/v must be non-zero vectors");
+    for (int d = 0; d < 3; ++d) axis[d] /= norm;
+  }
+  // The parts' solids, read once by the material library (the run's, else one read here).
+  materials::MaterialLibrary own_library;
+  if (!library) {
+    PetscCall(own_library.SetFromOptions(comm));
+    library = &own_library;
+  }
+  for (ShellPart& part : settings->parts) {
+    const std::string option = "-shell_part_" + part.name + "_material";
+    PetscCall(library->SolidFor(comm, option.c_str(), part.material_name, &part.material));
+  }
+  settings->thickness = settings->parts[0].thickness;
+  settings->material = settings->parts[0].material;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ReadFemSettings(MPI_Comm comm, ShellSettings* settings) {
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "fem_", "FEM shell solver", nullptr);
+  PetscInt analysis = 0;
+  PetscCall(PetscOptionsEList("-analysis", "Analysis type", nullptr, kAnalysisNames, 3,
+                              kAnalysisNames[0], &analysis, nullptr));
+  settings->analysis = analysis == 2   ? ShellAnalysis::kStatic
+                       : analysis == 1 ? ShellAnalysis::kImplicit
+                                       : ShellAnalysis::kExplicit;
   PetscInt hourglass = settings->hourglass_form == HourglassForm::kViscous ? 0 : 1;
   PetscCall(PetscOptionsEList("-hourglass", "Hourglass control form", nullptr, kHourglassNames, 2,
                               kHourglassNames[hourglass], &hourglass, nullptr));
@@ -235,90 +375,11 @@ PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
   PetscCall(PetscOptionsReal(
       "-mass_scaling_dt", "Add mass to elements whose stable step is below this [s] (0: off)",
       nullptr, settings->mass_scaling_dt, &settings->mass_scaling_dt, nullptr));
-  PetscCall(PetscOptionsReal("-pressure", "Pressure along the element normal [Pa]", nullptr,
-                             settings->pressure, &settings->pressure, nullptr));
-  PetscInt history = static_cast<PetscInt>(settings->pressure_history);
-  PetscCall(PetscOptionsEList("-pressure_history", "Time function of the pressure", nullptr,
-                              kPressureNames, 3, kPressureNames[history], &history, nullptr));
-  settings->pressure_history = static_cast<PressureHistory>(history);
-  PetscCall(PetscOptionsReal("-pressure_time", "Ramp time, or decay time theta [s]", nullptr,
-                             settings->pressure_time, &settings->pressure_time, nullptr));
-  PetscInt profile = static_cast<PetscInt>(settings->pressure_profile);
-  PetscCall(PetscOptionsEList("-pressure_profile",
-                              "Spatial shape of the pressure: uniform, or gaussian "
-                              "exp(-|x - centre|^2 / radius^2)",
-                              nullptr, kProfileNames, 2, kProfileNames[profile], &profile,
-                              nullptr));
-  settings->pressure_profile = static_cast<PressureProfile>(profile);
-  for (int d = 0; d < 3; ++d)
-    settings->pressure_centre[d] = settings->plate.origin[d] +
-                                   0.5 * settings->plate.size[0] * settings->plate.axis_u[d] +
-                                   0.5 * settings->plate.size[1] * settings->plate.axis_v[d];
-  n = 3;
-  PetscCall(PetscOptionsRealArray("-pressure_centre",
-                                  "Centre x,y,z of the gaussian pressure [m] (default: plate "
-                                  "centre)",
-                                  nullptr, settings->pressure_centre, &n, nullptr));
-  PetscCall(PetscOptionsReal("-pressure_radius", "Radius r of the gaussian pressure [m]", nullptr,
-                             settings->pressure_radius, &settings->pressure_radius, nullptr));
-  n = 3;
-  PetscCall(PetscOptionsRealArray("-area_load", "Load per unit area fx,fy,fz [Pa]", nullptr,
-                                  settings->area_load, &n, nullptr));
-  n = 3;
-  PetscCall(PetscOptionsRealArray("-initial_velocity", "Initial velocity vx,vy,vz [m/s]", nullptr,
-                                  settings->initial_velocity, &n, nullptr));
   PetscCall(PetscOptionsReal("-erosion_fraction",
                              "Erode an element when damage >= 1 at this fraction of its points "
                              "(0: never)",
                              nullptr, settings->erosion_fraction, &settings->erosion_fraction,
                              nullptr));
-  PetscCall(PetscOptionsReal("-damping", "Mass-proportional damping [1/s]", nullptr,
-                             settings->damping, &settings->damping, nullptr));
-  // Default monitor point: the plate centre.
-  for (int d = 0; d < 3; ++d)
-    settings->monitor_point[d] = settings->plate.origin[d] +
-                                 0.5 * settings->plate.size[0] * settings->plate.axis_u[d] +
-                                 0.5 * settings->plate.size[1] * settings->plate.axis_v[d];
-  n = 3;
-  PetscCall(PetscOptionsRealArray("-monitor_point", "Point whose displacement is recorded", nullptr,
-                                  settings->monitor_point, &n, nullptr));
-  settings->fixed_dofs.clear();
-  settings->prescribed_velocities.clear();
-  settings->point_loads.clear();
-  for (const std::string& set_name : settings->set_names) {
-    const std::string option = "-bc_" + set_name;
-    PetscCall(PetscOptionsString(option.c_str(),
-                                 "Fixed dofs: clamped|simply_supported|symmetry|ux,uy,uz,rx,ry,rz",
-                                 nullptr, "", buffer, sizeof(buffer), &found));
-    if (found && buffer[0]) {
-      std::array<bool, 6> fixed;
-      PetscCall(ParseBoundaryCondition(comm, set_name, buffer, &fixed));
-      settings->fixed_dofs.emplace_back(set_name, fixed);
-    }
-    const std::string velocity_option = "-bc_" + set_name + "_velocity";
-    std::array<double, 3> velocity = {0.0, 0.0, 0.0};
-    PetscInt n_components = 3;
-    PetscCall(PetscOptionsRealArray(
-        velocity_option.c_str(), "Prescribed velocity vx,vy,vz of the set [m/s] (fixes ux,uy,uz)",
-        nullptr, velocity.data(), &n_components, &found));
-    if (found) {
-      PetscCheck(n_components == 3, comm, PETSC_ERR_USER_INPUT,
-                 "-fem_bc_%s_velocity needs three components vx,vy,vz", set_name.c_str());
-      settings->prescribed_velocities.emplace_back(set_name, velocity);
-    }
-    const std::string load_option = "-point_load_" + set_name;
-    std::array<double, 3> force = {0.0, 0.0, 0.0};
-    n_components = 3;
-    PetscCall(PetscOptionsRealArray(load_option.c_str(),
-                                    "Force fx,fy,fz [N] on every node of the set (a point load on "
-                                    "a one-node set)",
-                                    nullptr, force.data(), &n_components, &found));
-    if (found) {
-      PetscCheck(n_components == 3, comm, PETSC_ERR_USER_INPUT,
-                 "-fem_point_load_%s needs three components fx,fy,fz", set_name.c_str());
-      settings->point_loads.emplace_back(set_name, force);
-    }
-  }
   PetscCall(PetscOptionsInt("-static_steps",
                             "Load increments of -fem_analysis static (each converged by Newton "
                             "and committed)",
@@ -326,29 +387,6 @@ PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
   PetscCheck(settings->static_steps >= 1, comm, PETSC_ERR_USER_INPUT,
              "-fem_static_steps = %d is not allowed: must be >= 1", (int)settings->static_steps);
   PetscOptionsEnd();
-  PetscCall(CheckSetAndPartNames(comm, *settings));
-
-  PetscCheck(settings->plate.size[0] > 0.0 && settings->plate.size[1] > 0.0, comm,
-             PETSC_ERR_USER_INPUT, "-fem_plate_size = %g,%g is not allowed: must be > 0",
-             settings->plate.size[0], settings->plate.size[1]);
-  PetscCheck(settings->plate.cells[0] > 0 && settings->plate.cells[1] > 0, comm,
-             PETSC_ERR_USER_INPUT, "-fem_plate_cells = %d,%d is not allowed: must be >= 1",
-             (int)settings->plate.cells[0], (int)settings->plate.cells[1]);
-  // (about 2.5 kB a cell with 5 points through the thickness: the limit is some 25 GB)
-  constexpr double kMaxPlateCells = 1e7;
-  PetscCheck(
-      static_cast<double>(settings->plate.cells[0]) * settings->plate.cells[1] <= kMaxPlateCells,
-      comm, PETSC_ERR_USER_INPUT,
-      "-fem_plate_cells = %d,%d is not allowed: %g cells, more than the %g a run may hold",
-      (int)settings->plate.cells[0], (int)settings->plate.cells[1],
-      static_cast<double>(settings->plate.cells[0]) * settings->plate.cells[1], kMaxPlateCells);
-  for (const ShellPart& part : settings->parts)
-    PetscCheck(part.thickness > 0.0, comm, PETSC_ERR_USER_INPUT,
-               "-fem_part_%s_thickness = %g is not allowed: must be > 0", part.name.c_str(),
-               part.thickness);
-  PetscCheck(settings->n_thickness_points >= 1 && settings->n_thickness_points <= 20, comm,
-             PETSC_ERR_USER_INPUT, "-fem_shell_nip = %d is not allowed: must be in 1..20",
-             (int)settings->n_thickness_points);
   PetscCheck(settings->dt_safety > 0.0 && settings->dt_safety <= 1.0, comm, PETSC_ERR_USER_INPUT,
              "-fem_dt_safety = %g is not allowed: must be in (0, 1]", settings->dt_safety);
   PetscCheck(settings->hourglass_coefficient >= 0.0, comm, PETSC_ERR_USER_INPUT,
@@ -361,36 +399,14 @@ PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
              "-fem_mass_scaling_dt = %g is not allowed: must be >= 0", settings->mass_scaling_dt);
   PetscCheck(settings->fixed_dt >= 0.0, comm, PETSC_ERR_USER_INPUT,
              "-fem_dt = %g is not allowed: must be >= 0", settings->fixed_dt);
-  PetscCheck(
-      settings->pressure_history == PressureHistory::kConstant || settings->pressure_time > 0.0,
-      comm, PETSC_ERR_USER_INPUT,
-      "-fem_pressure_time = %g is not allowed: must be > 0 for -fem_pressure_history %s",
-      settings->pressure_time, kPressureNames[static_cast<int>(settings->pressure_history)]);
-  PetscCheck(
-      settings->pressure_profile == PressureProfile::kUniform || settings->pressure_radius > 0.0,
-      comm, PETSC_ERR_USER_INPUT,
-      "-fem_pressure_radius = %g is not allowed: must be > 0 for -fem_pressure_profile "
-      "gaussian",
-      settings->pressure_radius);
-  // Unit axes of the built-in plate.
-  for (double* axis : {settings->plate.axis_u, settings->plate.axis_v}) {
-    const double norm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-    PetscCheck(norm > 0.0, comm, PETSC_ERR_USER_INPUT,
-               "-fem_plate_axis_u/v must be non-zero vectors");
-    for (int d = 0; d < 3; ++d) axis[d] /= norm;
-  }
-  // The parts' solids, read once by the material library (the run's, else one read here).
-  materials::MaterialLibrary own_library;
-  if (!library) {
-    PetscCall(own_library.SetFromOptions(comm));
-    library = &own_library;
-  }
-  for (ShellPart& part : settings->parts) {
-    const std::string option = "-fem_part_" + part.name + "_material";
-    PetscCall(library->SolidFor(comm, option.c_str(), part.material_name, &part.material));
-  }
-  settings->thickness = settings->parts[0].thickness;
-  settings->material = settings->parts[0].material;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
+                                 materials::MaterialLibrary* library) {
+  PetscFunctionBeginUser;
+  PetscCall(ReadShellStructure(comm, settings, library));
+  PetscCall(ReadFemSettings(comm, settings));
   PetscFunctionReturn(0);
 }
 

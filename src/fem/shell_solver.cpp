@@ -184,7 +184,7 @@ PetscErrorCode ShellSolver::Setup(MPI_Comm comm, const ShellSettings& settings) 
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &any_invalid, 1, MPIU_INT, MPI_MAX, comm));
   PetscCheck(!any_invalid, comm, PETSC_ERR_USER_INPUT,
              "%s%s: the mesh has an inverted, non-convex or degenerate quadrilateral",
-             settings_.mesh_file.empty() ? "built-in plate" : "-fem_mesh ",
+             settings_.mesh_file.empty() ? "built-in plate" : "-shell_mesh ",
              settings_.mesh_file.c_str());
   // Warped quads: the flat element is too stiff on them (docs/theory/shell.md); the twisted beam
   // at warpage 0.024 / 0.012 / 0.006 is 33% / 9.5% / 0.4% too stiff in-plane.
@@ -194,14 +194,14 @@ PetscErrorCode ShellSolver::Setup(MPI_Comm comm, const ShellSettings& settings) 
              "%s%s: a quadrilateral is warped by %g (corner distance from its mean plane over "
              "sqrt(area)), above -fem_warpage_limit = %g: the flat Belytschko-Tsay quad cannot "
              "represent it (refine, or use triangles)",
-             settings_.mesh_file.empty() ? "built-in plate" : "-fem_mesh ",
+             settings_.mesh_file.empty() ? "built-in plate" : "-shell_mesh ",
              settings_.mesh_file.c_str(), largest_warpage, settings_.warpage_limit);
   if (warped_quads[0] > 0)
     PetscCall(PetscPrintf(comm,
                           "undex: warning: %s%s: %d of %d quadrilaterals warped beyond %g "
                           "(largest %g): the flat quad is too stiff there (the twisted beam at "
                           "0.012 is 9.5%% too stiff); refine or use triangles\n",
-                          settings_.mesh_file.empty() ? "built-in plate" : "-fem_mesh ",
+                          settings_.mesh_file.empty() ? "built-in plate" : "-shell_mesh ",
                           settings_.mesh_file.c_str(), (int)warped_quads[0], (int)warped_quads[1],
                           kWarpageWarning, largest_warpage));
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &min_time, 1, MPI_DOUBLE, MPI_MIN, comm));
@@ -317,7 +317,7 @@ PetscErrorCode ShellSolver::ApplyBoundarySets() {
   for (const auto& [set_name, fixed] : settings_.fixed_dofs) {
     DMLabel label;
     PetscCall(DMGetLabel(dm_, set_name.c_str(), &label));
-    PetscCheck(label, comm_, PETSC_ERR_USER_INPUT, "-fem_bc_%s: no boundary set named %s",
+    PetscCheck(label, comm_, PETSC_ERR_USER_INPUT, "-shell_bc_%s: no boundary set named %s",
                set_name.c_str(), set_name.c_str());
     const std::array<bool, 6>& dofs = fixed;
     PetscCall(ForEachOwnedSetVertex(set_name, owned_start, [&](PetscInt first) {
@@ -694,7 +694,7 @@ PetscErrorCode ShellSolver::StaticResidual(SNES, Vec displacement, Vec residual,
 PetscErrorCode ShellSolver::PrepareStaticOperators() {
   PetscFunctionBeginUser;
   PetscCheck(settings_.damping == 0.0, comm_, PETSC_ERR_USER_INPUT,
-             "-fem_damping is for explicit dynamic relaxation; it must be 0 with -fem_analysis "
+             "-shell_damping is for explicit dynamic relaxation; it must be 0 with -fem_analysis "
              "static or implicit");
   // The drilling spring keeps the rotations about the element normals, which nothing else
   // resists on a flat mesh, from making the stiffness singular.

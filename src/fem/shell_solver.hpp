@@ -41,22 +41,22 @@ struct ShellEnergies {
 // A shell part: a surface Physical group of a Gmsh mesh, or "plate" for the built-in plate.
 struct ShellPart {
   std::string name;
-  double thickness = 0.01;              // -fem_part_<name>_thickness
-  std::string material_name = "steel";  // -fem_part_<name>_material
+  double thickness = 0.01;              // -shell_part_<name>_thickness
+  std::string material_name = "steel";  // -shell_part_<name>_material
   materials::SolidMaterialParameters material;
 };
 
-// Everything the options choose (-fem_*).
+// Everything the options choose: the structure (-shell_*) and the FEM numerics (-fem_*).
 struct ShellSettings {
   ShellAnalysis analysis = ShellAnalysis::kExplicit;  // -fem_analysis
-  std::string mesh_file;                              // -fem_mesh; empty: the built-in plate
+  std::string mesh_file;                              // -shell_mesh; empty: the built-in plate
   PlateSpec plate;
   std::vector<ShellPart> parts;        // one ("plate") for the built-in plate
   std::vector<std::string> set_names;  // boundary sets (built-in edges or Gmsh groups)
   // The first part's thickness and material (the built-in plate's), for convenience.
   double thickness = 0.01;
   materials::SolidMaterialParameters material;
-  PetscInt n_thickness_points = 5;  // -fem_shell_nip
+  PetscInt n_thickness_points = 5;  // -shell_nip
   double shear_correction = 5.0 / 6.0;
   HourglassForm hourglass_form = HourglassForm::kStiffness;
   double hourglass_coefficient = 0.1;
@@ -68,9 +68,9 @@ struct ShellSettings {
   double pressure = 0.0;         // along the element normal e3 [Pa]
   PressureHistory pressure_history = PressureHistory::kConstant;
   double pressure_time = 0.0;  // ramp time or decay time theta [s]
-  PressureProfile pressure_profile = PressureProfile::kUniform;  // -fem_pressure_profile
-  double pressure_centre[3] = {0.0, 0.0, 0.0};  // -fem_pressure_centre (default: plate centre)
-  double pressure_radius = 0.0;                 // -fem_pressure_radius r [m] (gaussian)
+  PressureProfile pressure_profile = PressureProfile::kUniform;  // -shell_pressure_profile
+  double pressure_centre[3] = {0.0, 0.0, 0.0};  // -shell_pressure_centre (default: plate centre)
+  double pressure_radius = 0.0;                 // -shell_pressure_radius r [m] (gaussian)
   double area_load[3] = {0.0, 0.0, 0.0};
   double initial_velocity[3] = {0.0, 0.0, 0.0};
   double damping = 0.0;  // mass-proportional damping [1/s]
@@ -81,7 +81,7 @@ struct ShellSettings {
   std::vector<std::pair<std::string, std::array<bool, 6>>> fixed_dofs;
   // Prescribed translational velocities per boundary set (their ux, uy, uz are fixed to them).
   std::vector<std::pair<std::string, std::array<double, 3>>> prescribed_velocities;
-  // Forces fx, fy, fz [N] on every node of a boundary set (-fem_point_load_<set>).
+  // Forces fx, fy, fz [N] on every node of a boundary set (-shell_point_load_<set>).
   std::vector<std::pair<std::string, std::array<double, 3>>> point_loads;
   // -fem_static_steps: equal load increments of the static analysis, each converged and
   // committed before the next (load stepping for nonlinear responses).
@@ -90,11 +90,17 @@ struct ShellSettings {
   double warpage_limit = 0.1;
 };
 
-// Reads every -fem_* option (collective; errors name the option and the limit).
-// The parts' materials are the library's solids (MaterialLibrary::SolidFor: read once there);
-// without a library one is read from the options here.
+// Reads the structure's options, -shell_* (mesh or built-in plate, parts and their materials,
+// boundary sets, loads, initial velocity, monitor point: what either shell solver models), then
+// the FEM solver's own, -fem_* (analysis, element numerics, time step, erosion). Collective;
+// errors name the option and the limit. The parts' materials are the library's solids
+// (MaterialLibrary::SolidFor: read once there); without a library one is read from the options.
 PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
                                  materials::MaterialLibrary* library = nullptr);
+// The two halves of ReadShellSettings: -shell_* only, and -fem_* only. Collective.
+PetscErrorCode ReadShellStructure(MPI_Comm comm, ShellSettings* settings,
+                                  materials::MaterialLibrary* library = nullptr);
+PetscErrorCode ReadFemSettings(MPI_Comm comm, ShellSettings* settings);
 
 // The pressure at time t of the chosen history.
 double PressureAt(const ShellSettings& settings, double time);

@@ -32,8 +32,8 @@ class MaterialLibrary {
 
   // Solids, with their own ids 0 .. n_solids()-1.
   int AddSolid(const std::string& name, const SolidMaterialParameters& parameters);
-  // The solid a structure's option names (e.g. -fem_part_plate_material steel): the library's, or,
-  // where -materials did not list it, read now by the library's rules (the built-in steel, or a
+  // The solid a structure's option names (e.g. -shell_part_plate_material steel): the library's,
+  // or, where -materials did not list it, read now by the library's rules (the built-in steel, or a
   // name with -material_<name>_model and its constants) and added, so that every solid is read
   // once, here. Errors name the option: a fluid's name, an unknown one. Collective.
   PetscErrorCode SolidFor(MPI_Comm comm, const char* option, const std::string& name,

@@ -50,14 +50,14 @@ RunResult RunShell(MPI_Comm comm, const std::string& options_text) {
 
 // The loaded plate: a clamped 0.5 m, 5 mm plate given an initial velocity and a decaying pressure.
 const char* const kImpulseLoad =
-    "-fem_part_plate_thickness 0.005 -fem_initial_velocity 0,0,40 -fem_pressure 1e5 "
-    "-fem_pressure_history exponential -fem_pressure_time 1e-4 ";
+    "-shell_part_plate_thickness 0.005 -shell_initial_velocity 0,0,40 -shell_pressure 1e5 "
+    "-shell_pressure_history exponential -shell_pressure_time 1e-4 ";
 
 RunResult RunImpulsePlate(MPI_Comm comm, const std::string& extra = "") {
   return RunShell(comm, std::string(kImpulseLoad) +
-                            "-fem_plate_size 0.5,0.5 -fem_plate_cells 10,10 "
-                            "-fem_bc_edge_xmin clamped -fem_bc_edge_xmax clamped "
-                            "-fem_bc_edge_ymin clamped -fem_bc_edge_ymax clamped " +
+                            "-shell_plate_size 0.5,0.5 -shell_plate_cells 10,10 "
+                            "-shell_bc_edge_xmin clamped -shell_bc_edge_xmax clamped "
+                            "-shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped " +
                             extra);
 }
 
@@ -128,7 +128,7 @@ TEST(FemRanks, OneRankAndAllRanksAgreeToRoundOff) {
 }
 
 TEST(FemRanks, ErosionAgreesOnOneRankAndAllRanks) {
-  const std::string tearing = "-fem_initial_velocity 0,0,150 -material_steel_failure_d1 0.1";
+  const std::string tearing = "-shell_initial_velocity 0,0,150 -material_steel_failure_d1 0.1";
   const RunResult parallel = RunImpulsePlate(PETSC_COMM_WORLD, tearing);
   const RunResult serial = RunImpulsePlate(PETSC_COMM_SELF, tearing);
   ASSERT_GT(serial.eroded, 0u);
@@ -143,7 +143,7 @@ TEST(FemRanks, TrianglePlateAgreesOnOneRankAndAllRanksToRoundOff) {
   // Cowper-Symonds factor 1 + (eps_dot/D)^(1/q) has an infinite slope at eps_dot = 0 and lifts
   // the rank-order round-off of points that start to yield to about 1e-10 (quads: 1e-12); without
   // it both element kinds agree to about 1e-16 (10 x 10 plate, 2 ranks).
-  const std::string triangles = "-fem_plate_elements triangle -material_steel_rate_law none";
+  const std::string triangles = "-shell_plate_elements triangle -material_steel_rate_law none";
   const RunResult parallel = RunImpulsePlate(PETSC_COMM_WORLD, triangles);
   const RunResult serial = RunImpulsePlate(PETSC_COMM_SELF, triangles);
   ASSERT_GT(serial.plastic_strain, 0.0);  // the run is elastoplastic
@@ -158,8 +158,8 @@ TEST(FemRanks, MixedGmshMeshAgreesOnOneRankAndAllRanksToRoundOff) {
   // Gmsh quads and triangles in one DMPlex (4- and 3-vertex cells) split over the ranks;
   // rate-independent J2 as in the triangle plate test.
   const std::string mixed =
-      std::string(kImpulseLoad) + "-fem_mesh " + WriteMixedGmshPlate() +
-      " -fem_bc_boundary clamped -fem_monitor_point 0.25,0.25,0 -material_steel_rate_law none";
+      std::string(kImpulseLoad) + "-shell_mesh " + WriteMixedGmshPlate() +
+      " -shell_bc_boundary clamped -shell_monitor_point 0.25,0.25,0 -material_steel_rate_law none";
   const RunResult parallel = RunShell(PETSC_COMM_WORLD, mixed);
   const RunResult serial = RunShell(PETSC_COMM_SELF, mixed);
   ASSERT_GT(serial.plastic_strain, 0.0);

@@ -61,7 +61,7 @@ ok &= abs(errors[-1]) < 0.05 and abs(errors[-1]) < abs(errors[0])
 # 2. and 3.
 case = os.path.join(args.source_dir, "cases", "plate_contact", "case.yaml")
 small = ["-options_file", case, "-sph_dx", "0.008", "-sph_sponge_width", "0.04",
-         "-fem_plate_cells", "24,24", "-end_time", "1e-4", "-output_interval", "5e-5",
+         "-shell_plate_cells", "24,24", "-end_time", "1e-4", "-output_interval", "5e-5",
          "-fem_erosion_fraction", "0"]
 void, _ = run("backing_void", small)
 water, history = run("backing_water", small + ["-plate_backing", "water"])

@@ -22,7 +22,7 @@ from _scenario_common import parse_arguments, run_undex
 args = parse_arguments()
 case = os.path.join(args.source_dir, "cases", "plate_contact", "case.yaml")
 small = ["-options_file", case, "-sph_dx", "0.008", "-sph_sponge_width", "0.04",
-         "-fem_plate_cells", "24,24", "-end_time", "1e-4", "-output_interval", "5e-5"]
+         "-shell_plate_cells", "24,24", "-end_time", "1e-4", "-output_interval", "5e-5"]
 
 
 def run(name, options, n_ranks=1):

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""A Gmsh plate in the coupled scene (-scene plate_charge -fem_mesh): the contact charge of
+"""A Gmsh plate in the coupled scene (-scene plate_charge -shell_mesh): the contact charge of
 cases/plate_contact at the scenario size (8 mm particles, 24 x 24 cells, 0.1 ms, erosion off),
 the plate read from a Gmsh MSH 2.2 file written here (the quarter plate on the plate's plane, its
 mid-surface half the 3 mm thickness above the wetted face; curve groups xmin, xmax, ymin, ymax
-held by -fem_bc_<set> as the scene holds the built-in plate's edges).
+held by -shell_bc_<set> as the scene holds the built-in plate's edges).
 
 1. Cells numbered and oriented as the built-in plate's: the structure history is the built-in
    plate's to 1e-10 (the glue, the wetted side and the figures follow the mesh, not the plate's
@@ -25,13 +25,13 @@ from _scenario_common import parse_arguments, run_undex
 args = parse_arguments()
 case = os.path.join(args.source_dir, "cases", "plate_contact", "case.yaml")
 small = ["-options_file", case, "-sph_dx", "0.008", "-sph_sponge_width", "0.04",
-         "-fem_plate_cells", "24,24", "-end_time", "1e-4", "-output_interval", "5e-5",
+         "-shell_plate_cells", "24,24", "-end_time", "1e-4", "-output_interval", "5e-5",
          "-fem_erosion_fraction", "0", "-progress_interval", "100"]
 # The built-in plate's edge conditions on the mesh's curve groups: symmetry on x = 0 and y = 0
 # (the normal displacement and the rotations that would tilt the plate across the plane),
 # clamped on the other edges.
-conditions = ["-fem_bc_xmin", "ux,ry,rz", "-fem_bc_ymin", "uy,rx,rz", "-fem_bc_xmax", "clamped",
-              "-fem_bc_ymax", "clamped"]
+conditions = ["-shell_bc_xmin", "ux,ry,rz", "-shell_bc_ymin", "uy,rx,rz", "-shell_bc_xmax", "clamped",
+              "-shell_bc_ymax", "clamped"]
 
 
 def write_mesh(path, n=24, size=0.2, z=0.0015, reverse=False):
@@ -82,7 +82,7 @@ write_mesh(os.path.abspath("gmsh_plate_reversed.msh"), reverse=True)
 _, builtin = run("gmsh_builtin", [])
 ok = True
 for name, limit in (("gmsh_plate", 1e-10), ("gmsh_plate_reversed", 1e-3)):
-    summary, history = run(name, ["-fem_mesh", os.path.abspath(name + ".msh")] + conditions)
+    summary, history = run(name, ["-shell_mesh", os.path.abspath(name + ".msh")] + conditions)
     structure = summary["figures"]["structure"]
     worst = difference(history, builtin)
     print(f"{name}: largest relative difference from the built-in plate {worst:.1e}; "

@@ -14,11 +14,11 @@ from _scenario_common import parse_arguments, run_undex
 
 args = parse_arguments()
 scene = ["-scene", "shell", "-end_time", "0.002", "-output_interval", "0.0005",
-         "-checkpoint_interval", "0.0003", "-fem_plate_size", "0.5,0.5", "-fem_plate_cells",
-         "10,10", "-fem_part_plate_thickness", "0.005", "-fem_initial_velocity", "0,0,100",
-         "-fem_bc_edge_xmin", "clamped", "-fem_bc_edge_xmax", "clamped", "-fem_bc_edge_ymin",
-         "clamped", "-fem_bc_edge_ymax", "clamped", "-fem_pressure", "1e5",
-         "-fem_pressure_history", "exponential", "-fem_pressure_time", "0.0005",
+         "-checkpoint_interval", "0.0003", "-shell_plate_size", "0.5,0.5", "-shell_plate_cells",
+         "10,10", "-shell_part_plate_thickness", "0.005", "-shell_initial_velocity", "0,0,100",
+         "-shell_bc_edge_xmin", "clamped", "-shell_bc_edge_xmax", "clamped", "-shell_bc_edge_ymin",
+         "clamped", "-shell_bc_edge_ymax", "clamped", "-shell_pressure", "1e5",
+         "-shell_pressure_history", "exponential", "-shell_pressure_time", "0.0005",
          "-material_steel_failure_d1", "0.05"]
 
 

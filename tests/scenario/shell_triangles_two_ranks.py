@@ -11,12 +11,12 @@ from _scenario_common import parse_arguments, run_undex
 
 # A clamped, impulsively loaded elastoplastic triangle plate; rate-independent J2, so that the
 # rank-order round-off is not amplified by the Cowper-Symonds factor at zero strain rate.
-OPTIONS = ["-scene", "shell", "-fem_plate_size", "0.5,0.5", "-fem_plate_cells", "10,10",
-           "-fem_plate_elements", "triangle", "-fem_part_plate_thickness", "0.005",
-           "-fem_initial_velocity", "0,0,40", "-fem_pressure", "1e5",
-           "-fem_pressure_history", "exponential", "-fem_pressure_time", "1e-4",
-           "-fem_bc_edge_xmin", "clamped", "-fem_bc_edge_xmax", "clamped",
-           "-fem_bc_edge_ymin", "clamped", "-fem_bc_edge_ymax", "clamped",
+OPTIONS = ["-scene", "shell", "-shell_plate_size", "0.5,0.5", "-shell_plate_cells", "10,10",
+           "-shell_plate_elements", "triangle", "-shell_part_plate_thickness", "0.005",
+           "-shell_initial_velocity", "0,0,40", "-shell_pressure", "1e5",
+           "-shell_pressure_history", "exponential", "-shell_pressure_time", "1e-4",
+           "-shell_bc_edge_xmin", "clamped", "-shell_bc_edge_xmax", "clamped",
+           "-shell_bc_edge_ymin", "clamped", "-shell_bc_edge_ymax", "clamped",
            "-material_steel_rate_law", "none", "-end_time", "1e-3"]
 TOLERANCE = 1e-12  # relative; measured about 2e-16
 

@@ -40,7 +40,7 @@ TEST(SolidMaterial, BuiltinSteelNextToAir) {
   EXPECT_TRUE(parameters.damage_plastic);
   EXPECT_EQ(library.SolidNames(), std::vector<std::string>{"steel"});
   int id = -1;
-  EXPECT_EQ(library.LookupSolid(PETSC_COMM_WORLD, "-fem_part_plate_material", "steel", &id), 0);
+  EXPECT_EQ(library.LookupSolid(PETSC_COMM_WORLD, "-shell_part_plate_material", "steel", &id), 0);
   EXPECT_EQ(id, 0);
 }
 

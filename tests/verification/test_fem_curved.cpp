@@ -91,11 +91,11 @@ std::string RoofMesh(int cells, bool triangles) {
 std::string RoofOptionsOnMesh(const std::string& mesh, double load_scale) {
   char load[64];
   std::snprintf(load, sizeof(load), "0,0,%.17g", -90.0 * load_scale);
-  return "-fem_mesh " + mesh +
-         " -fem_part_shell_thickness 0.25 -fem_part_shell_material roof"
+  return "-shell_mesh " + mesh +
+         " -shell_part_shell_thickness 0.25 -shell_part_shell_material roof"
          " -material_roof_model elastic -material_roof_E 4.32e8 -material_roof_nu 0"
-         " -material_roof_rho 360 -fem_area_load " +
-         load + " -fem_bc_diaphragm uy,uz -fem_bc_midspan ux,ry,rz -fem_bc_crown uy,rx,rz ";
+         " -material_roof_rho 360 -shell_area_load " +
+         load + " -shell_bc_diaphragm uy,uz -shell_bc_midspan ux,ry,rz -shell_bc_crown uy,rx,rz ";
 }
 
 std::string RoofOptions(int cells, bool triangles, double load_scale) {
@@ -151,7 +151,7 @@ TEST(FemCurved, ScordelisLoRoofExplicitRelaxesToTheStaticAnswer) {
   }
   for (const auto& [cells, triangles] : meshes) {
     const ShellRun run =
-        RunShell(RoofOptions(cells, triangles, kRoofLoadScale) + " -fem_damping 3", 30.0);
+        RunShell(RoofOptions(cells, triangles, kRoofLoadScale) + " -shell_damping 3", 30.0);
     ASSERT_TRUE(run.ok);
     const double explicit_ratio = -run.At("point_a")[2] / kRoofLoadScale / kRoofAnswer;
     const double static_ratio = RoofStatic(cells, triangles);
@@ -170,7 +170,7 @@ TEST(FemCurved, ScordelisLoRoofExplicitRelaxesToTheStaticAnswer) {
 TEST(FemCurved, ScordelisLoRoofWithoutDrillingSpringIsTooSoft) {
   for (int cells : {4, 8}) {
     const ShellRun run = RunShell(
-        RoofOptions(cells, false, kRoofLoadScale) + " -fem_damping 3 -fem_drilling_stiffness 0",
+        RoofOptions(cells, false, kRoofLoadScale) + " -shell_damping 3 -fem_drilling_stiffness 0",
         30.0);
     ASSERT_TRUE(run.ok);
     const double ratio = -run.At("point_a")[2] / kRoofLoadScale / kRoofAnswer;
@@ -249,13 +249,13 @@ double PinchedCylinder(int cells, bool triangles) {
   const std::string path = WriteStructuredShellMesh(
       "pinched_cylinder" + std::to_string(cells) + (triangles ? "_triangles" : ""), mesh);
   const ShellRun run =
-      RunShell("-fem_analysis static -fem_mesh " + path +
-               " -fem_part_shell_thickness 3 -fem_part_shell_material cylinder"
+      RunShell("-fem_analysis static -shell_mesh " + path +
+               " -shell_part_shell_thickness 3 -shell_part_shell_material cylinder"
                " -material_cylinder_model elastic -material_cylinder_E 3e6"
                " -material_cylinder_rho 7850"
-               " -material_cylinder_nu 0.3 -fem_point_load_load_point 0,0,-0.25"
-               " -fem_bc_diaphragm uy,uz -fem_bc_midspan ux,ry,rz -fem_bc_top uy,rx,rz"
-               " -fem_bc_side uz,rx,ry");
+               " -material_cylinder_nu 0.3 -shell_point_load_load_point 0,0,-0.25"
+               " -shell_bc_diaphragm uy,uz -shell_bc_midspan ux,ry,rz -shell_bc_top uy,rx,rz"
+               " -shell_bc_side uz,rx,ry");
   return -run.At("load_point")[2] / 1.8248e-5;
 }
 
@@ -287,19 +287,21 @@ TEST(FemCurved, OpenCylinderUnderPressureExpandsByTheMembraneAnswer) {
   mesh.edge_names = {"midspan", "", "top", "side"};
   mesh.point_names = {{"probe", 4, 8}};
   const std::string path = WriteStructuredShellMesh("open_cylinder", mesh);
-  const std::string common = "-fem_mesh " + path +
-                             " -fem_part_shell_thickness 0.01 -material_steel_model elastic"
-                             " -fem_pressure 1e5 -fem_bc_midspan ux,ry,rz -fem_bc_top uy,rx,rz"
-                             " -fem_bc_side uz,rx,ry";
+  const std::string common =
+      "-shell_mesh " + path +
+      " -shell_part_shell_thickness 0.01 -material_steel_model elastic"
+      " -shell_pressure 1e5 -shell_bc_midspan ux,ry,rz -shell_bc_top uy,rx,rz"
+      " -shell_bc_side uz,rx,ry";
   const double exact = 1e5 / (210e9 * 0.01);
   const double phi = 0.25 * kPi;
   for (const std::string analysis : {"static", "explicit"}) {
-    const ShellRun run = analysis == "static"
-                             ? RunShell("-fem_analysis static " + common)
-                             : RunShell(common +
-                                            " -fem_pressure_history ramp -fem_pressure_time 2e-3"
-                                            " -fem_damping 3000",
-                                        6e-3);
+    const ShellRun run =
+        analysis == "static"
+            ? RunShell("-fem_analysis static " + common)
+            : RunShell(common +
+                           " -shell_pressure_history ramp -shell_pressure_time 2e-3"
+                           " -shell_damping 3000",
+                       6e-3);
     ASSERT_TRUE(run.ok) << analysis;
     const std::array<double, 3> u = run.At("probe");
     const double radial = u[1] * std::sin(phi) + u[2] * std::cos(phi);
@@ -335,15 +337,16 @@ std::array<double, 2> PinchedHemisphere(int cells, bool triangles) {
   const double scale = 1e-3;  // the published answer is linear; w = 2.4 t at F = 1
   char loads[160];
   std::snprintf(loads, sizeof(loads),
-                " -fem_point_load_load_x %.17g,0,0 -fem_point_load_load_y 0,%.17g,0", scale,
+                " -shell_point_load_load_x %.17g,0,0 -shell_point_load_load_y 0,%.17g,0", scale,
                 -scale);
-  const ShellRun run = RunShell("-fem_analysis static -fem_mesh " + path +
-                                " -fem_part_shell_thickness 0.04 -fem_part_shell_material sphere"
-                                " -material_sphere_model elastic -material_sphere_E 6.825e7"
-                                " -material_sphere_rho 7850"
-                                " -material_sphere_nu 0.3 -fem_bc_plane_y0 uy,rx,rz"
-                                " -fem_bc_plane_x0 ux,ry,rz -fem_bc_anchor uz" +
-                                std::string(loads));
+  const ShellRun run =
+      RunShell("-fem_analysis static -shell_mesh " + path +
+               " -shell_part_shell_thickness 0.04 -shell_part_shell_material sphere"
+               " -material_sphere_model elastic -material_sphere_E 6.825e7"
+               " -material_sphere_rho 7850"
+               " -material_sphere_nu 0.3 -shell_bc_plane_y0 uy,rx,rz"
+               " -shell_bc_plane_x0 ux,ry,rz -shell_bc_anchor uz" +
+               std::string(loads));
   return {run.At("load_x")[0] / scale / 0.094, -run.At("load_y")[1] / scale / 0.094};
 }
 
@@ -408,15 +411,15 @@ std::array<double, 2> TwistedBeam(int cells_length, int cells_width, bool triang
       WriteStructuredShellMesh("twisted_beam" + std::to_string(cells_length) + "x" +
                                    std::to_string(cells_width) + (triangles ? "_triangles" : ""),
                                mesh);
-  const std::string common = "-fem_analysis static -fem_mesh " + path +
-                             " -fem_part_shell_thickness 0.32 -fem_part_shell_material beam"
+  const std::string common = "-fem_analysis static -shell_mesh " + path +
+                             " -shell_part_shell_thickness 0.32 -shell_part_shell_material beam"
                              " -material_beam_model elastic -material_beam_E 29e6"
                              " -material_beam_rho 7850"
-                             " -material_beam_nu 0.22 -fem_bc_root clamped ";
+                             " -material_beam_nu 0.22 -shell_bc_root clamped ";
   const double per_node = 1.0 / (cells_width + 1);
   char in_plane[96], out_of_plane[96];
-  std::snprintf(in_plane, sizeof(in_plane), "-fem_point_load_tip 0,0,%.17g", per_node);
-  std::snprintf(out_of_plane, sizeof(out_of_plane), "-fem_point_load_tip 0,%.17g,0", per_node);
+  std::snprintf(in_plane, sizeof(in_plane), "-shell_point_load_tip 0,0,%.17g", per_node);
+  std::snprintf(out_of_plane, sizeof(out_of_plane), "-shell_point_load_tip 0,%.17g,0", per_node);
   const ShellRun a = RunShell(common + in_plane);
   const ShellRun b = RunShell(common + out_of_plane);
   return {a.At("tip_centre")[2] / 5.424e-3, b.At("tip_centre")[1] / 1.754e-3};
@@ -503,16 +506,17 @@ double TSectionTipDeflection(int cells_length, int cells_flange, int cells_web,
                              const std::string& analysis, double end_time = 0.0) {
   const double load = 100.0 / (cells_web + 1);
   char point_load[96];
-  std::snprintf(point_load, sizeof(point_load), " -fem_point_load_web_tip 0,0,%.17g", -load);
-  const ShellRun run = RunShell(
-      "-fem_analysis " + analysis + " -fem_mesh " +
-          TSectionMesh(cells_length, cells_flange, cells_web) +
-          " -fem_part_flange_thickness 0.01 -fem_part_web_thickness 0.01"
-          " -fem_part_flange_material tee -fem_part_web_material tee -material_tee_model elastic"
-          " -material_tee_nu 0 -material_tee_E 210e9 -material_tee_rho 7850"
-          " -fem_bc_root clamped" +
-          point_load + (analysis == "explicit" ? " -fem_damping 60" : ""),
-      end_time);
+  std::snprintf(point_load, sizeof(point_load), " -shell_point_load_web_tip 0,0,%.17g", -load);
+  const ShellRun run =
+      RunShell("-fem_analysis " + analysis + " -shell_mesh " +
+                   TSectionMesh(cells_length, cells_flange, cells_web) +
+                   " -shell_part_flange_thickness 0.01 -shell_part_web_thickness 0.01"
+                   " -shell_part_flange_material tee -shell_part_web_material tee "
+                   "-material_tee_model elastic"
+                   " -material_tee_nu 0 -material_tee_E 210e9 -material_tee_rho 7850"
+                   " -shell_bc_root clamped" +
+                   point_load + (analysis == "explicit" ? " -shell_damping 60" : ""),
+               end_time);
   return -run.At("junction_tip")[2];
 }
 
@@ -551,7 +555,7 @@ TEST(FemCurved, QuadWarpedBeyondTheLimitIsRefused) {
   mesh.edge_names = {"left", "", "", ""};
   const std::string path = WriteStructuredShellMesh("warped_quad", mesh);
   for (const double limit : {0.1, 0.2}) {
-    PushedOptions options("-fem_mesh " + path + " -fem_bc_left clamped -fem_warpage_limit " +
+    PushedOptions options("-shell_mesh " + path + " -shell_bc_left clamped -fem_warpage_limit " +
                           std::to_string(limit));
     PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
     undex::fem::ShellSettings settings;

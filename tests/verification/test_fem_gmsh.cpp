@@ -105,11 +105,12 @@ RunResult RunShell(const std::string& options_text, double end_time) {
 TEST(FemGmsh, GmshPlateReproducesBuiltInPlate) {
   const std::string mesh = WriteMesh("plate", 8, 8, 0, false);
   const std::string common =
-      " -fem_part_plate_thickness 0.005 -fem_initial_velocity 0,0,30 -fem_pressure 2e5";
-  const RunResult gmsh = RunShell("-fem_mesh " + mesh + " -fem_bc_boundary clamped" + common, 1e-3);
+      " -shell_part_plate_thickness 0.005 -shell_initial_velocity 0,0,30 -shell_pressure 2e5";
+  const RunResult gmsh =
+      RunShell("-shell_mesh " + mesh + " -shell_bc_boundary clamped" + common, 1e-3);
   const RunResult builtin = RunShell(
-      "-fem_plate_cells 8,8 -fem_bc_edge_xmin clamped -fem_bc_edge_xmax clamped "
-      "-fem_bc_edge_ymin clamped -fem_bc_edge_ymax clamped" +
+      "-shell_plate_cells 8,8 -shell_bc_edge_xmin clamped -shell_bc_edge_xmax clamped "
+      "-shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped" +
           common,
       1e-3);
   ASSERT_TRUE(std::isfinite(gmsh.deflection));
@@ -125,12 +126,13 @@ TEST(FemGmsh, GmshPlateReproducesBuiltInPlate) {
 // deflection within 3% of 0.00126 q a^4 / D.
 TEST(FemGmsh, MixedQuadTriangleMeshDeflectsLikeTheory) {
   const std::string mesh = WriteMesh("mixed", 16, 16, 0, false, 8);
-  const RunResult mixed = RunShell(
-      "-fem_mesh " + mesh +
-          " -fem_bc_boundary clamped -fem_part_plate_thickness 0.01 -material_steel_model elastic"
-          " -fem_pressure 1000 -fem_pressure_history ramp -fem_pressure_time 0.005"
-          " -fem_damping 1100",
-      0.03);
+  const RunResult mixed =
+      RunShell("-shell_mesh " + mesh +
+                   " -shell_bc_boundary clamped -shell_part_plate_thickness 0.01 "
+                   "-material_steel_model elastic"
+                   " -shell_pressure 1000 -shell_pressure_history ramp -shell_pressure_time 0.005"
+                   " -shell_damping 1100",
+               0.03);
   const double exact = 0.00126 * 1000.0 / (210e9 * 1e-6 / (12.0 * (1.0 - 0.09)));
   PetscPrintf(PETSC_COMM_WORLD, "mixed 16x16 (half triangles): w = %.6g, exact %.6g (%+.2f%%)\n",
               mixed.deflection, exact, 100.0 * (mixed.deflection / exact - 1.0));
@@ -141,11 +143,11 @@ TEST(FemGmsh, MixedQuadTriangleMeshDeflectsLikeTheory) {
 
 TEST(FemGmsh, StiffenerWebOnPlateTJoint) {
   const std::string mesh = WriteMesh("tjoint", 8, 8, 2, false);
-  const std::string common = "-fem_mesh " + mesh +
-                             " -fem_bc_boundary clamped -fem_part_plate_thickness 0.005"
-                             " -fem_part_web_thickness 0.008 -material_steel_model elastic"
-                             " -fem_pressure 1e4 -fem_pressure_history ramp"
-                             " -fem_pressure_time 1e-3 -fem_monitor_point ";
+  const std::string common = "-shell_mesh " + mesh +
+                             " -shell_bc_boundary clamped -shell_part_plate_thickness 0.005"
+                             " -shell_part_web_thickness 0.008 -material_steel_model elastic"
+                             " -shell_pressure 1e4 -shell_pressure_history ramp"
+                             " -shell_pressure_time 1e-3 -shell_monitor_point ";
   const RunResult on_web = RunShell(common + "0.5,0.5,0", 2e-3);
   const RunResult in_bay = RunShell(common + "0.25,0.5,0", 2e-3);
   ASSERT_TRUE(std::isfinite(on_web.deflection) && std::isfinite(in_bay.deflection));
@@ -161,7 +163,7 @@ TEST(FemGmsh, StiffenerWebOnPlateTJoint) {
 
 TEST(FemGmsh, InvertedQuadIsRefused) {
   const std::string mesh = WriteMesh("bowtie", 4, 4, 0, true);
-  PushedOptions options("-fem_mesh " + mesh + " -fem_bc_boundary clamped");
+  PushedOptions options("-shell_mesh " + mesh + " -shell_bc_boundary clamped");
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
   undex::fem::ShellSettings settings;
   PetscErrorCode error = undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings);

@@ -59,10 +59,10 @@ struct ImpulseResult {
 // vibration that follows oscillates about the permanent shape).
 ImpulseResult RunImpulse(double velocity, const std::string& material_options) {
   PushedOptions options(
-      "-fem_plate_size 0.1,0.1 -fem_plate_cells 12,12 -fem_part_plate_thickness 0.002 "
-      "-fem_bc_edge_xmin clamped -fem_bc_edge_ymin clamped -fem_bc_edge_xmax symmetry "
-      "-fem_bc_edge_ymax symmetry -fem_monitor_point 0.1,0.1,0 -fem_erosion_fraction 0 "
-      "-material_steel_damage_plastic false -fem_initial_velocity 0,0," +
+      "-shell_plate_size 0.1,0.1 -shell_plate_cells 12,12 -shell_part_plate_thickness 0.002 "
+      "-shell_bc_edge_xmin clamped -shell_bc_edge_ymin clamped -shell_bc_edge_xmax symmetry "
+      "-shell_bc_edge_ymax symmetry -shell_monitor_point 0.1,0.1,0 -fem_erosion_fraction 0 "
+      "-material_steel_damage_plastic false -shell_initial_velocity 0,0," +
       std::to_string(velocity) + " " + material_options);
   undex::fem::ShellSettings settings;
   ImpulseResult result;

@@ -29,9 +29,9 @@ double FlexuralRigidity(const undex::fem::ShellSettings& settings) {
 // of the centre deflection. Kirchhoff: omega = 2 pi^2 / a^2 sqrt(D / (rho t)).
 TEST(FemPlate, SimplySupportedFirstFrequencyWithinTwoPercent) {
   PushedOptions options(
-      "-fem_plate_cells 16,16 -fem_part_plate_thickness 0.01 -material_steel_model elastic "
-      "-fem_bc_edge_xmin simply_supported -fem_bc_edge_xmax simply_supported "
-      "-fem_bc_edge_ymin simply_supported -fem_bc_edge_ymax simply_supported");
+      "-shell_plate_cells 16,16 -shell_part_plate_thickness 0.01 -material_steel_model elastic "
+      "-shell_bc_edge_xmin simply_supported -shell_bc_edge_xmax simply_supported "
+      "-shell_bc_edge_ymin simply_supported -shell_bc_edge_ymax simply_supported");
   undex::fem::ShellSettings settings;
   ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
   undex::fem::ShellSolver solver;
@@ -72,9 +72,9 @@ TEST(FemPlate, SimplySupportedFirstFrequencyWithinTwoPercent) {
 // below 5% of the largest internal energy.
 TEST(FemPlate, ElasticEnergyConservedAndHourglassSmall) {
   PushedOptions options(
-      "-fem_plate_cells 12,12 -fem_part_plate_thickness 0.01 -material_steel_model elastic "
-      "-fem_initial_velocity 0,0,0.05 -fem_bc_edge_xmin clamped -fem_bc_edge_xmax clamped "
-      "-fem_bc_edge_ymin clamped -fem_bc_edge_ymax clamped");
+      "-shell_plate_cells 12,12 -shell_part_plate_thickness 0.01 -material_steel_model elastic "
+      "-shell_initial_velocity 0,0,0.05 -shell_bc_edge_xmin clamped -shell_bc_edge_xmax clamped "
+      "-shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped");
   undex::fem::ShellSettings settings;
   ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
   undex::fem::ShellSolver solver;
@@ -107,18 +107,18 @@ TEST(FemPlate, ElasticEnergyConservedAndHourglassSmall) {
 // run with mass-proportional damping near critical for the first mode) on a quarter plate with
 // symmetry edges. Timoshenko & Woinowsky-Krieger: w = c q a^4 / D, c = 0.00406 simply supported,
 // 0.00126 clamped.
-// `extra` appends options (e.g. -fem_plate_elements triangle).
+// `extra` appends options (e.g. -shell_plate_elements triangle).
 double RelaxedCentreDeflection(const std::string& support, int quarter_cells, double damping,
                                double end_time, const std::string& extra = "") {
   const std::string cells = std::to_string(quarter_cells);
-  PushedOptions options("-fem_plate_size 0.5,0.5 -fem_plate_cells " + cells + "," + cells +
-                        " -fem_part_plate_thickness 0.01 -material_steel_model elastic"
-                        " -fem_pressure 1000 -fem_pressure_history ramp -fem_pressure_time 0.005"
-                        " -fem_damping " +
-                        std::to_string(damping) +
-                        " -fem_monitor_point 0.5,0.5,0 -fem_bc_edge_xmin " + support +
-                        " -fem_bc_edge_ymin " + support +
-                        " -fem_bc_edge_xmax symmetry -fem_bc_edge_ymax symmetry " + extra);
+  PushedOptions options(
+      "-shell_plate_size 0.5,0.5 -shell_plate_cells " + cells + "," + cells +
+      " -shell_part_plate_thickness 0.01 -material_steel_model elastic"
+      " -shell_pressure 1000 -shell_pressure_history ramp -shell_pressure_time 0.005"
+      " -shell_damping " +
+      std::to_string(damping) + " -shell_monitor_point 0.5,0.5,0 -shell_bc_edge_xmin " + support +
+      " -shell_bc_edge_ymin " + support +
+      " -shell_bc_edge_xmax symmetry -shell_bc_edge_ymax symmetry " + extra);
   undex::fem::ShellSettings settings;
   if (undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings)) return NAN;
   undex::fem::ShellSolver solver;
@@ -147,11 +147,11 @@ TEST(FemPlate, SimplySupportedStaticDeflectionWithinTwoPercent) {
 // about E (w/a)^2, measured 1.0%).
 TEST(FemPlate, StressResultantsMatchNavierMomentsAtTheCentre) {
   PushedOptions options(
-      "-fem_plate_size 0.5,0.5 -fem_plate_cells 8,8 -fem_part_plate_thickness 0.01 "
-      "-material_steel_model elastic -fem_pressure 1000 -fem_pressure_history ramp "
-      "-fem_pressure_time 0.005 -fem_damping 600 -fem_monitor_point 0.5,0.5,0 "
-      "-fem_bc_edge_xmin simply_supported -fem_bc_edge_ymin simply_supported "
-      "-fem_bc_edge_xmax symmetry -fem_bc_edge_ymax symmetry");
+      "-shell_plate_size 0.5,0.5 -shell_plate_cells 8,8 -shell_part_plate_thickness 0.01 "
+      "-material_steel_model elastic -shell_pressure 1000 -shell_pressure_history ramp "
+      "-shell_pressure_time 0.005 -shell_damping 600 -shell_monitor_point 0.5,0.5,0 "
+      "-shell_bc_edge_xmin simply_supported -shell_bc_edge_ymin simply_supported "
+      "-shell_bc_edge_xmax symmetry -shell_bc_edge_ymax symmetry");
   undex::fem::ShellSettings settings;
   ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
   undex::fem::ShellSolver solver;
@@ -219,9 +219,9 @@ TEST(FemPlate, ClampedStaticDeflectionWithinTwoPercent) {
 // kinetic energy (the work terms are the ones the central difference scheme exchanges).
 TEST(FemPlate, EnergyBudgetClosesInElastoplasticImpulse) {
   PushedOptions options(
-      "-fem_plate_size 0.5,0.5 -fem_plate_cells 12,12 -fem_part_plate_thickness 0.005 "
-      "-fem_initial_velocity 0,0,50 -fem_bc_edge_xmin clamped -fem_bc_edge_xmax clamped "
-      "-fem_bc_edge_ymin clamped -fem_bc_edge_ymax clamped");
+      "-shell_plate_size 0.5,0.5 -shell_plate_cells 12,12 -shell_part_plate_thickness 0.005 "
+      "-shell_initial_velocity 0,0,50 -shell_bc_edge_xmin clamped -shell_bc_edge_xmax clamped "
+      "-shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped");
   undex::fem::ShellSettings settings;
   ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
   undex::fem::ShellSolver solver;
@@ -250,10 +250,10 @@ TEST(FemPlate, EnergyBudgetClosesInElastoplasticImpulse) {
 // long edges -- all the nodes of the one-element-wide strip -- are fixed: the test is planar.
 TEST(FemPlate, CantileverUnderEndMomentRollsIntoFullCircle) {
   PushedOptions options(
-      "-fem_plate_size 1,0.1 -fem_plate_cells 40,1 -fem_part_plate_thickness 0.05 "
-      "-material_steel_model elastic -material_steel_nu 0 -fem_damping 400 "
-      "-fem_monitor_point 1,0,0 -fem_bc_edge_xmin clamped -fem_bc_edge_ymin uy,rx,rz "
-      "-fem_bc_edge_ymax uy,rx,rz");
+      "-shell_plate_size 1,0.1 -shell_plate_cells 40,1 -shell_part_plate_thickness 0.05 "
+      "-material_steel_model elastic -material_steel_nu 0 -shell_damping 400 "
+      "-shell_monitor_point 1,0,0 -shell_bc_edge_xmin clamped -shell_bc_edge_ymin uy,rx,rz "
+      "-shell_bc_edge_ymax uy,rx,rz");
   undex::fem::ShellSettings settings;
   ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
   undex::fem::ShellSolver solver;
@@ -292,9 +292,9 @@ TEST(FemPlate, CantileverUnderEndMomentRollsIntoFullCircle) {
 double RunTearingPlate(const std::string& extra, std::vector<std::array<double, 4>>* eroded,
                        undex::fem::ShellEnergies* energies) {
   PushedOptions options(
-      "-fem_plate_size 0.5,0.5 -fem_plate_cells 12,12 -fem_part_plate_thickness 0.005 "
-      "-fem_initial_velocity 0,0,150 -material_steel_failure_d1 0.1 -fem_bc_edge_xmin clamped "
-      "-fem_bc_edge_xmax clamped -fem_bc_edge_ymin clamped -fem_bc_edge_ymax clamped " +
+      "-shell_plate_size 0.5,0.5 -shell_plate_cells 12,12 -shell_part_plate_thickness 0.005 "
+      "-shell_initial_velocity 0,0,150 -material_steel_failure_d1 0.1 -shell_bc_edge_xmin clamped "
+      "-shell_bc_edge_xmax clamped -shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped " +
       extra);
   undex::fem::ShellSettings settings;
   if (undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings)) return NAN;
@@ -333,12 +333,12 @@ TEST(FemPlate, ErosionTearsPlateWithClosedBudget) {
 // dynamic-relaxation answer of the same mesh.
 double StaticCentreDeflection(const std::string& support, int quarter_cells) {
   const std::string cells = std::to_string(quarter_cells);
-  PushedOptions options("-fem_analysis static -fem_plate_size 0.5,0.5 -fem_plate_cells " + cells +
-                        "," + cells +
-                        " -fem_part_plate_thickness 0.01 -material_steel_model elastic"
-                        " -fem_pressure 1000 -fem_monitor_point 0.5,0.5,0 -fem_bc_edge_xmin " +
-                        support + " -fem_bc_edge_ymin " + support +
-                        " -fem_bc_edge_xmax symmetry -fem_bc_edge_ymax symmetry");
+  PushedOptions options(
+      "-fem_analysis static -shell_plate_size 0.5,0.5 -shell_plate_cells " + cells + "," + cells +
+      " -shell_part_plate_thickness 0.01 -material_steel_model elastic"
+      " -shell_pressure 1000 -shell_monitor_point 0.5,0.5,0 -shell_bc_edge_xmin " +
+      support + " -shell_bc_edge_ymin " + support +
+      " -shell_bc_edge_xmax symmetry -shell_bc_edge_ymax symmetry");
   undex::fem::ShellSettings settings;
   if (undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings)) return NAN;
   undex::fem::ShellSolver solver;
@@ -368,7 +368,7 @@ TEST(FemPlate, StaticAnalysisMatchesPlateTheoryAndExplicit) {
 TEST(FemPlate, MassScalingReportsAddedMassAndSlowsThePlate) {
   double stable_step = 0.0;
   {
-    PushedOptions options("-fem_plate_cells 16,16 -material_steel_model elastic");
+    PushedOptions options("-shell_plate_cells 16,16 -material_steel_model elastic");
     undex::fem::ShellSettings settings;
     ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
     undex::fem::ShellSolver solver;
@@ -378,11 +378,11 @@ TEST(FemPlate, MassScalingReportsAddedMassAndSlowsThePlate) {
   char target[64];
   std::snprintf(target, sizeof(target), "%.17g", 2.0 * stable_step);
   PushedOptions options(
-      "-fem_plate_cells 16,16 -fem_part_plate_thickness 0.01 -material_steel_model elastic "
+      "-shell_plate_cells 16,16 -shell_part_plate_thickness 0.01 -material_steel_model elastic "
       "-fem_mass_scaling_dt " +
       std::string(target) +
-      " -fem_bc_edge_xmin simply_supported -fem_bc_edge_xmax simply_supported "
-      "-fem_bc_edge_ymin simply_supported -fem_bc_edge_ymax simply_supported");
+      " -shell_bc_edge_xmin simply_supported -shell_bc_edge_xmax simply_supported "
+      "-shell_bc_edge_ymin simply_supported -shell_bc_edge_ymax simply_supported");
   undex::fem::ShellSettings settings;
   ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
   undex::fem::ShellSolver solver;
@@ -415,13 +415,14 @@ TEST(FemPlate, MassScalingReportsAddedMassAndSlowsThePlate) {
 // first mode; the centre deflection histories agree within 2% of the static deflection.
 std::vector<std::array<double, 3>> RampedPlateHistory(const std::string& analysis,
                                                       std::vector<double>* times) {
-  PushedOptions options("-fem_analysis " + analysis +
-                        " -fem_plate_size 0.5,0.5 -fem_plate_cells 6,6"
-                        " -fem_part_plate_thickness 0.01 -material_steel_model elastic"
-                        " -fem_pressure 1000 -fem_pressure_history ramp -fem_pressure_time 0.025"
-                        " -fem_monitor_point 0.5,0.5,0 -fem_bc_edge_xmin clamped"
-                        " -fem_bc_edge_ymin clamped -fem_bc_edge_xmax symmetry"
-                        " -fem_bc_edge_ymax symmetry");
+  PushedOptions options(
+      "-fem_analysis " + analysis +
+      " -shell_plate_size 0.5,0.5 -shell_plate_cells 6,6"
+      " -shell_part_plate_thickness 0.01 -material_steel_model elastic"
+      " -shell_pressure 1000 -shell_pressure_history ramp -shell_pressure_time 0.025"
+      " -shell_monitor_point 0.5,0.5,0 -shell_bc_edge_xmin clamped"
+      " -shell_bc_edge_ymin clamped -shell_bc_edge_xmax symmetry"
+      " -shell_bc_edge_ymax symmetry");
   undex::fem::ShellSettings settings;
   if (undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings)) return {};
   undex::fem::ShellSolver solver;
@@ -470,9 +471,9 @@ TEST(FemPlate, PrescribedEdgeVelocityMovesTheEdgeExactly) {
   for (int p = 0; p < 2; ++p) {
     const char* point = points[p];
     PushedOptions options(
-        std::string("-fem_plate_size 1,0.4 -fem_plate_cells 10,4 -material_steel_model elastic "
-                    "-fem_bc_edge_xmin clamped -fem_bc_edge_xmax_velocity 1,0,0 "
-                    "-fem_monitor_point ") +
+        std::string("-shell_plate_size 1,0.4 -shell_plate_cells 10,4 -material_steel_model elastic "
+                    "-shell_bc_edge_xmin clamped -shell_bc_edge_xmax_velocity 1,0,0 "
+                    "-shell_monitor_point ") +
         point);
     undex::fem::ShellSettings settings;
     ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
@@ -493,11 +494,11 @@ TEST(FemPlate, PrescribedEdgeVelocityMovesTheEdgeExactly) {
 // e^-25); uniform: F = P0 a^2. Within 0.1% (measured 1e-6: the normals tilt only by w/a ~ 1e-5).
 TEST(FemPlate, PressureProfilesLoadTheTotalForce) {
   for (const bool gaussian : {true, false}) {
-    PushedOptions options(std::string("-fem_plate_cells 20,20 -fem_part_plate_thickness 0.01 "
-                                      "-material_steel_model elastic -fem_pressure 1e5 ") +
-                          (gaussian ? "-fem_pressure_profile gaussian -fem_pressure_radius 0.1 "
-                                      "-fem_pressure_centre 0.5,0.5,0"
-                                    : "-fem_pressure_profile uniform"));
+    PushedOptions options(std::string("-shell_plate_cells 20,20 -shell_part_plate_thickness 0.01 "
+                                      "-material_steel_model elastic -shell_pressure 1e5 ") +
+                          (gaussian ? "-shell_pressure_profile gaussian -shell_pressure_radius 0.1 "
+                                      "-shell_pressure_centre 0.5,0.5,0"
+                                    : "-shell_pressure_profile uniform"));
     undex::fem::ShellSettings settings;
     ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
     undex::fem::ShellSolver solver;
@@ -528,7 +529,7 @@ TEST(FemPlate, PressureProfilesLoadTheTotalForce) {
 
 }  // namespace
 
-// Triangles (-fem_plate_elements triangle: each quad split in two along its a-c diagonal; DSG
+// Triangles (-shell_plate_elements triangle: each quad split in two along its a-c diagonal; DSG
 // shear with the stabilisation alpha = 0.1) on the same quarter plates by dynamic relaxation: the
 // centre deflection converges on 4x4, 8x8, 16x16 quarter cells (x 2 triangles) and is within 3%
 // of Timoshenko's coefficients from 8x8 on (measured -1.40% / -0.69% at 8x8, -0.05% / +0.36% at
@@ -538,9 +539,9 @@ TEST(FemPlateTriangle, StaticDeflectionsConvergeToPlateTheory) {
   std::vector<double> ss_errors, clamped_errors;
   for (int cells : {4, 8, 16}) {
     const double ss = RelaxedCentreDeflection("simply_supported", cells, 600.0, 0.04,
-                                              "-fem_plate_elements triangle");
+                                              "-shell_plate_elements triangle");
     const double clamped =
-        RelaxedCentreDeflection("clamped", cells, 1100.0, 0.03, "-fem_plate_elements triangle");
+        RelaxedCentreDeflection("clamped", cells, 1100.0, 0.03, "-shell_plate_elements triangle");
     ss_errors.push_back(ss / (0.00406 * 1000.0 / rigidity) - 1.0);
     clamped_errors.push_back(clamped / (0.00126 * 1000.0 / rigidity) - 1.0);
     PetscPrintf(PETSC_COMM_WORLD,
@@ -559,10 +560,10 @@ TEST(FemPlateTriangle, StaticDeflectionsConvergeToPlateTheory) {
 // quad test above): within 3% of omega = 2 pi^2 / a^2 sqrt(D / (rho t)).
 TEST(FemPlateTriangle, SimplySupportedFirstFrequencyWithinThreePercent) {
   PushedOptions options(
-      "-fem_plate_cells 16,16 -fem_plate_elements triangle -fem_part_plate_thickness 0.01 "
+      "-shell_plate_cells 16,16 -shell_plate_elements triangle -shell_part_plate_thickness 0.01 "
       "-material_steel_model elastic "
-      "-fem_bc_edge_xmin simply_supported -fem_bc_edge_xmax simply_supported "
-      "-fem_bc_edge_ymin simply_supported -fem_bc_edge_ymax simply_supported");
+      "-shell_bc_edge_xmin simply_supported -shell_bc_edge_xmax simply_supported "
+      "-shell_bc_edge_ymin simply_supported -shell_bc_edge_ymax simply_supported");
   undex::fem::ShellSettings settings;
   ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
   undex::fem::ShellSolver solver;
@@ -601,9 +602,9 @@ TEST(FemPlateTriangle, SimplySupportedFirstFrequencyWithinThreePercent) {
 // hourglass energy.
 TEST(FemPlateTriangle, ElasticEnergyConserved) {
   PushedOptions options(
-      "-fem_plate_cells 12,12 -fem_plate_elements triangle -fem_part_plate_thickness 0.01 "
-      "-material_steel_model elastic -fem_initial_velocity 0,0,0.05 -fem_bc_edge_xmin clamped "
-      "-fem_bc_edge_xmax clamped -fem_bc_edge_ymin clamped -fem_bc_edge_ymax clamped");
+      "-shell_plate_cells 12,12 -shell_plate_elements triangle -shell_part_plate_thickness 0.01 "
+      "-material_steel_model elastic -shell_initial_velocity 0,0,0.05 -shell_bc_edge_xmin clamped "
+      "-shell_bc_edge_xmax clamped -shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped");
   undex::fem::ShellSettings settings;
   ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
   undex::fem::ShellSolver solver;

@@ -37,9 +37,9 @@ TEST(FemScene, ShellSceneWritesTheOutputContract) {
   mkdir(dir.c_str(), 0755);
   std::remove((dir + "/summary.json").c_str());
   PushedOptions options(
-      "-fem_plate_size 0.5,0.5 -fem_plate_cells 6,6 -fem_part_plate_thickness 0.005 "
-      "-fem_initial_velocity 0,0,20 -fem_bc_edge_xmin clamped -fem_bc_edge_xmax clamped "
-      "-fem_bc_edge_ymin clamped -fem_bc_edge_ymax clamped");
+      "-shell_plate_size 0.5,0.5 -shell_plate_cells 6,6 -shell_part_plate_thickness 0.005 "
+      "-shell_initial_velocity 0,0,20 -shell_bc_edge_xmin clamped -shell_bc_edge_xmax clamped "
+      "-shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped");
   undex::RunContext context;
   context.case_name = "fem_scene_test";
   context.output_dir = dir;

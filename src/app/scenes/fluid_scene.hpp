@@ -42,9 +42,9 @@ struct FluidScene {
   std::optional<ColeReference> cole;
   // A structure in the fluid (plate_wave, plate_charge; docs/theory/coupling.md): the built-in
   // plate the scene places, with `plate.origin` the corner of its wetted face (the run puts the
-  // mid-surface half the thickness behind it; cell counts of 0 leave -fem_plate_cells and
-  // -fem_plate_elements to the user), the boundary conditions the scene needs, the sides the fluid
-  // wets
+  // mid-surface half the thickness behind it; cell counts of 0 leave -shell_plate_cells and
+  // -shell_plate_elements to the user), the boundary conditions the scene needs, the sides the
+  // fluid wets
   // (+1 along the plate normal u x v, -1 against it) and the fluid that faces it. The other
   // -fem_* options (thickness, material, ...) are the shell's own.
   struct StructureReference {
@@ -59,9 +59,9 @@ struct FluidScene {
     std::array<bool, 2> mirrored_axes{false, false};  // a symmetry plane normal to u / to v
     int material = 0;
     double rest_density = 0.0, rest_energy = 0.0;
-    // Whether a Gmsh plate (-fem_mesh) may replace the built-in one: the mesh then lies on the
+    // Whether a Gmsh plate (-shell_mesh) may replace the built-in one: the mesh then lies on the
     // plate's plane (its mid-surface half the thickness behind the wetted face), its boundary
-    // sets held by the user's -fem_bc_<set>.
+    // sets held by the user's -shell_bc_<set>.
     bool accepts_mesh = false;
   };
   std::optional<StructureReference> structure;

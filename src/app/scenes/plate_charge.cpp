@@ -29,7 +29,7 @@ PetscErrorCode AddBacking(MPI_Comm comm, const materials::MaterialLibrary& mater
   const double spacing = scene->spacing;
   const sph::DomainSpec& domain = scene->domain;
   PetscCheck(face + thickness + 4.0 * spacing < domain.upper[2], comm, PETSC_ERR_USER_INPUT,
-             "-fem_part_plate_thickness = %g is not allowed with -plate_backing %s: the backing "
+             "-shell_part_plate_thickness = %g is not allowed with -plate_backing %s: the backing "
              "needs a plate thinner than the %g m above it",
              thickness, kPlateBackingNames[backing], domain.upper[2] - face - 4.0 * spacing);
   PetscReal open_pressure = 0.0;
@@ -91,9 +91,10 @@ PetscErrorCode ReadPlateBacking(MPI_Comm comm, PetscInt* backing, double* thickn
   PetscOptionsEnd();
   PetscReal value = fem::ShellPart{}.thickness;
   if (*backing != 0)
-    PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-fem_part_plate_thickness", &value, nullptr));
+    PetscCall(
+        PetscOptionsGetReal(nullptr, nullptr, "-shell_part_plate_thickness", &value, nullptr));
   PetscCheck(std::isfinite(value) && value > 0.0, comm, PETSC_ERR_USER_INPUT,
-             "-fem_part_plate_thickness = %g is not allowed: must be > 0", value);
+             "-shell_part_plate_thickness = %g is not allowed: must be > 0", value);
   *thickness = value;
   PetscFunctionReturn(0);
 }
@@ -127,7 +128,7 @@ PetscErrorCode CreatePlateCharge(MPI_Comm comm, const materials::MaterialLibrary
   FluidScene::StructureReference structure;
   structure.plate.size[0] = domain.upper[0] - domain.lower[0];
   structure.plate.size[1] = domain.upper[1] - domain.lower[1];
-  structure.plate.cells[0] = structure.plate.cells[1] = 0;  // -fem_plate_cells
+  structure.plate.cells[0] = structure.plate.cells[1] = 0;  // -shell_plate_cells
   structure.plate.origin[0] = domain.lower[0];
   structure.plate.origin[1] = domain.lower[1];
   structure.plate.origin[2] = domain.upper[2];
@@ -138,7 +139,7 @@ PetscErrorCode CreatePlateCharge(MPI_Comm comm, const materials::MaterialLibrary
     for (int side = 0; side < 2; ++side) {
       const bool symmetry = domain.boundary[axis][side] == sph::BoundaryKind::kWall;
       // symmetry: the mirror plane's normal displacement and the rotations that would tilt the
-      // plate across it (as -fem_bc_<edge> symmetry); otherwise clamped.
+      // plate across it (as -shell_bc_<edge> symmetry); otherwise clamped.
       std::array<bool, 6> fixed = {true, true, true, true, true, true};
       if (symmetry) {
         fixed = {axis == 0, axis == 1, false, axis == 1, axis == 0, true};

@@ -33,7 +33,7 @@ PetscErrorCode CreateFreeField(MPI_Comm comm, const materials::MaterialLibrary& 
 // -plate_backing: what is behind a scene's plate (plate_charge, plate_wave).
 inline const char* const kPlateBackingNames[] = {"void", "air", "water"};
 // Reads -plate_backing (index into kPlateBackingNames) and, for a backing fluid, the plate's
-// thickness -fem_part_plate_thickness (the shell reads and checks it again; the backing starts
+// thickness -shell_part_plate_thickness (the shell reads and checks it again; the backing starts
 // behind it). Collective.
 PetscErrorCode ReadPlateBacking(MPI_Comm comm, PetscInt* backing, double* thickness);
 PetscErrorCode CreatePlateCharge(MPI_Comm comm, const materials::MaterialLibrary& materials,
