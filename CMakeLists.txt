@@ -11,6 +11,7 @@ endif()
 
 option(UNDEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(UNDEX_BUILD_BENCH "Build the benchmark programs in bench/" ON)
+option(UNDEX_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (clang; docs/reliability.md)" OFF)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)
@@ -30,6 +31,10 @@ endif()
 if(UNDEX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(UNDEX_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 # libundex: every .cpp under src/ except the driver's main.
