@@ -9,8 +9,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace undex::fem {
@@ -27,6 +30,9 @@ struct GmshFile {
   };
   std::vector<Element> elements;
 };
+
+// The most tags one MSH 2.2 element may carry (Gmsh writes 2: physical and elementary).
+constexpr int kMaxElementTags = 64;
 
 // Parses the file on the calling rank. Returns an empty string or the error message.
 std::string ParseGmsh(const std::string& path, bool names_only, GmshFile* mesh) {
@@ -73,6 +79,7 @@ std::string ParseGmsh(const std::string& path, bool names_only, GmshFile* mesh) 
         long tag;
         int type, n_tags;
         if (!(fields >> tag >> type >> n_tags)) return "malformed $Elements entry";
+        if (n_tags < 0 || n_tags > kMaxElementTags) return "malformed $Elements entry";
         std::vector<int> tags(n_tags);
         for (int& value : tags)
           if (!(fields >> value)) return "malformed $Elements entry";
@@ -106,6 +113,184 @@ std::string ReadMeshFormat(const std::string& path, double* version, bool* binar
   return "not a Gmsh mesh (no $MeshFormat section)";
 }
 
+// The numbers of an MSH 4.1 section: whitespace-separated in an ASCII file; in a binary one in
+// native byte order, counts and node/element tags as size_t, entity tags, dimensions and types as
+// int, coordinates as double.
+class Msh4Numbers {
+ public:
+  Msh4Numbers(std::istream& in, bool binary) : in_(in), binary_(binary) {}
+  bool Size(std::uint64_t* value) {
+    if (binary_) return Binary(value);
+    long long number;
+    if (!(in_ >> number) || number < 0) return false;
+    *value = static_cast<std::uint64_t>(number);
+    return true;
+  }
+  bool Int(long* value) {
+    if (binary_) {
+      std::int32_t number;
+      if (!Binary(&number)) return false;
+      *value = number;
+      return true;
+    }
+    return static_cast<bool>(in_ >> *value);
+  }
+  bool Real(double* value) { return binary_ ? Binary(value) : static_cast<bool>(in_ >> *value); }
+
+ private:
+  template <class T>
+  bool Binary(T* value) {
+    return static_cast<bool>(in_.read(reinterpret_cast<char*>(value), sizeof(T)));
+  }
+  std::istream& in_;
+  bool binary_;
+};
+
+// The most node tags a mesh may span (max - min + 1): readers size their arrays by it.
+constexpr std::uint64_t kMaxTagSpan = 100000000;
+
+// Checks an MSH 4.x file's structure before PETSc's reader sees it: the sections it reads, in
+// order, each count within the file's size, every entity a node or element block names declared
+// in $Entities, node and element tags within the header's range, every element's nodes present,
+// element types points, lines, triangles and quadrilaterals. Returns an empty string or the error.
+std::string CheckMsh4Structure(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "cannot open the file";
+  in.seekg(0, std::ios::end);
+  const std::uint64_t file_size =
+      static_cast<std::uint64_t>(std::max<std::streamoff>(in.tellg(), 0));
+  in.seekg(0);
+  bool binary = false, entities_seen = false, nodes_seen = false, elements_seen = false;
+  std::array<std::set<long>, 4> entities;
+  std::set<std::uint64_t> node_tags;
+  std::string line;
+  const auto end_of_section = [&](const std::string& name) {
+    in >> std::ws;
+    if (!std::getline(in, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return line == "$End" + name;
+  };
+  bool format_seen = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (line[0] != '$') return "malformed file (text outside a section)";
+    const std::string name = line.substr(1);
+    const std::string malformed = "malformed $" + name + " section";
+    if (!format_seen && name != "MeshFormat") return "not a Gmsh mesh ($MeshFormat is not first)";
+    Msh4Numbers numbers(in, binary);
+    if (name == "MeshFormat") {
+      double version = 0.0;
+      int file_type = -1, data_size = 0;
+      if (format_seen || !(in >> version >> file_type >> data_size)) return malformed;
+      if (version < 4.0 || version >= 5.0 || (file_type != 0 && file_type != 1)) return malformed;
+      binary = file_type == 1;
+      if (binary) {
+        std::int32_t one = 0;
+        std::getline(in, line);
+        if (data_size != sizeof(std::uint64_t) || !in.read(reinterpret_cast<char*>(&one), 4) ||
+            one != 1)
+          return "a binary MSH 4.x file must be written with 8-byte sizes in this machine's byte "
+                 "order";
+      }
+      format_seen = true;
+    } else if (name == "PhysicalNames") {
+      long count;
+      if (!(in >> count) || count < 0 || (std::uint64_t)count > file_size) return malformed;
+      for (long i = 0; i < count; ++i) {
+        long dimension, tag;
+        if (!(in >> dimension >> tag) || dimension < 0 || dimension > 3) return malformed;
+        std::getline(in, line);
+        const size_t first = line.find('"'), last = line.rfind('"');
+        if (first == std::string::npos || last <= first) return "malformed $PhysicalNames entry";
+      }
+    } else if (name == "Entities") {
+      std::array<std::uint64_t, 4> counts;
+      if (entities_seen || nodes_seen) return malformed;
+      for (std::uint64_t& count : counts)
+        if (!numbers.Size(&count) || count > file_size) return malformed;
+      for (int dimension = 0; dimension < 4; ++dimension) {
+        for (std::uint64_t i = 0; i < counts[dimension]; ++i) {
+          long tag, value;
+          double x;
+          std::uint64_t n_physical, n_bounding = 0;
+          if (!numbers.Int(&tag)) return malformed;
+          for (int k = 0; k < (dimension == 0 ? 3 : 6); ++k)
+            if (!numbers.Real(&x)) return malformed;
+          if (!numbers.Size(&n_physical) || n_physical > file_size) return malformed;
+          for (std::uint64_t k = 0; k < n_physical; ++k)
+            if (!numbers.Int(&value)) return malformed;
+          if (dimension > 0 && (!numbers.Size(&n_bounding) || n_bounding > file_size))
+            return malformed;
+          for (std::uint64_t k = 0; k < n_bounding; ++k)
+            if (!numbers.Int(&value) || !entities[dimension - 1].count(std::labs(value)))
+              return malformed;
+          if (!entities[dimension].insert(tag).second) return malformed;
+        }
+      }
+      entities_seen = true;
+    } else if (name == "Nodes" || name == "Elements") {
+      const bool nodes = name == "Nodes";
+      if (!entities_seen || (nodes ? nodes_seen : (elements_seen || !nodes_seen)))
+        return "malformed file ($Entities, $Nodes and $Elements once each, in this order)";
+      std::uint64_t n_blocks, n_items, min_tag, max_tag, counted = 0;
+      if (!numbers.Size(&n_blocks) || !numbers.Size(&n_items) || !numbers.Size(&min_tag) ||
+          !numbers.Size(&max_tag) || n_blocks > file_size || n_items > file_size)
+        return malformed;
+      if (n_items > 0 && (min_tag > max_tag || max_tag - min_tag >= kMaxTagSpan))
+        return malformed + " (tag range)";
+      std::set<std::uint64_t> element_tags;
+      for (std::uint64_t block = 0; block < n_blocks; ++block) {
+        long dimension, entity, kind;
+        std::uint64_t n_in_block;
+        if (!numbers.Int(&dimension) || !numbers.Int(&entity) || !numbers.Int(&kind) ||
+            !numbers.Size(&n_in_block) || n_in_block > file_size - counted)
+          return malformed;
+        if (dimension < 0 || dimension > 3 || !entities[dimension].count(entity))
+          return malformed + " (a block of an undeclared entity)";
+        counted += n_in_block;
+        if (nodes) {
+          if (kind != 0) return "parametric nodes are not read";
+          std::vector<std::uint64_t> tags(n_in_block);
+          for (std::uint64_t& tag : tags)
+            if (!numbers.Size(&tag) || tag < min_tag || tag > max_tag ||
+                !node_tags.insert(tag).second)
+              return malformed + " (node tag)";
+          double x;
+          for (std::uint64_t k = 0; k < 3 * n_in_block; ++k)
+            if (!numbers.Real(&x)) return malformed;
+        } else {
+          const int n_nodes = kind == 15 ? 1 : kind == 1 ? 2 : kind == 2 ? 3 : kind == 3 ? 4 : 0;
+          if (!n_nodes)
+            return "element type " + std::to_string(kind) +
+                   " is not read (points, lines, triangles and quadrilaterals)";
+          const long element_dimension = kind == 15 ? 0 : kind == 1 ? 1 : 2;
+          if (dimension != element_dimension)
+            return malformed + " (element type and entity dimension differ)";
+          for (std::uint64_t e = 0; e < n_in_block; ++e) {
+            std::uint64_t tag;
+            if (!numbers.Size(&tag) || tag < min_tag || tag > max_tag ||
+                !element_tags.insert(tag).second)
+              return malformed + " (element tag)";
+            for (int k = 0; k < n_nodes; ++k)
+              if (!numbers.Size(&tag) || !node_tags.count(tag))
+                return "an element refers to a missing node";
+          }
+        }
+      }
+      if (counted != n_items) return malformed + " (counts)";
+      (nodes ? nodes_seen : elements_seen) = true;
+    } else {
+      return "section $" + name +
+             " is not read (only $MeshFormat, $PhysicalNames, $Entities, $Nodes, $Elements)";
+    }
+    if (!end_of_section(name)) return malformed;
+  }
+  if (!format_seen) return "not a Gmsh mesh (no $MeshFormat section)";
+  if (!elements_seen) return "no $Elements section";
+  return "";
+}
+
 // MSH 4.x through PETSc (on this rank alone): the surface Physical groups become parts (the
 // region labels holding cells), every other group a vertex set (the vertices of its labelled
 // edges and points). Fills the names, and unless names_only the cells (cone order: the closure's
@@ -118,6 +303,9 @@ std::string ReadWithPetsc(const std::string& path, bool names_only,
                           std::vector<std::vector<PetscInt>>* set_vertices) {
   // Region names as labels, vertices of Physical Points labelled, 3D coordinates of a surface
   // mesh (else z is dropped); a private options database, so that the user's stays untouched.
+  // PETSc's reader trusts the file's counts and references; a malformed file can crash it.
+  const std::string structure_error = CheckMsh4Structure(path);
+  if (!structure_error.empty()) return structure_error;
   PetscOptions options;
   DM dm = nullptr;
   if (PetscOptionsCreate(&options)) return "cannot create an options database";
