@@ -1,6 +1,7 @@
 // Options helpers; see options.hpp.
 #include "core/options.hpp"
 
+#include <cctype>
 #include <cstring>
 #include <sstream>
 
@@ -21,6 +22,31 @@ std::vector<std::string> ExtractOptionsFiles(int* argc, char** argv) {
   return files;
 }
 
+namespace {
+
+// True where the file, comments ('#' to the end of a line) left out, names another options file
+// (-options_file, -options_file_yaml, -options_string_yaml; PETSc's names ignore case): PETSc
+// would read it in turn, and a file naming itself recurses until the stack overflows.
+bool NamesAnotherOptionsFile(std::FILE* handle) {
+  char chunk[4096];
+  bool in_comment = false;  // a '#' earlier on this line (a long line spans several chunks)
+  while (std::fgets(chunk, sizeof chunk, handle)) {
+    const bool line_ends = std::strchr(chunk, '\n') != nullptr;
+    if (!in_comment) {
+      for (char* c = chunk; *c; ++c) *c = static_cast<char>(std::tolower((unsigned char)*c));
+      char* hash = std::strchr(chunk, '#');
+      if (hash) *hash = '\0';
+      in_comment = hash != nullptr;
+      if (std::strstr(chunk, "options_file") || std::strstr(chunk, "options_string_yaml"))
+        return true;
+    }
+    if (line_ends) in_comment = false;
+  }
+  return false;
+}
+
+}  // namespace
+
 PetscErrorCode InsertOptionsFiles(MPI_Comm comm, const std::vector<std::string>& files, int argc,
                                   char** argv) {
   PetscFunctionBeginUser;
@@ -28,7 +54,12 @@ PetscErrorCode InsertOptionsFiles(MPI_Comm comm, const std::vector<std::string>&
     FILE* handle = std::fopen(file.c_str(), "r");
     PetscCheck(handle, comm, PETSC_ERR_FILE_OPEN, "-options_file %s: cannot open the file",
                file.c_str());
+    const bool nested = NamesAnotherOptionsFile(handle);
     std::fclose(handle);
+    PetscCheck(!nested, comm, PETSC_ERR_USER_INPUT,
+               "-options_file %s: names another options file (options_file inside a file is not "
+               "read; give each file with its own -options_file)",
+               file.c_str());
     const auto ends_with = [&](const char* suffix) {
       const size_t n = std::strlen(suffix);
       return file.size() >= n && file.compare(file.size() - n, n, suffix) == 0;
