@@ -188,8 +188,9 @@ PetscErrorCode ReadCheckpoint(
   };
 
   // Which rows this rank reads.
-  std::vector<std::int64_t> counts((std::size_t)written_ranks);
+  // (the dataset's length checked before anything is sized by the attributes)
   PetscCall(check_dataset(root, "/", "rank_counts", H5T_NATIVE_INT64, written_ranks, nullptr));
+  std::vector<std::int64_t> counts((std::size_t)written_ranks);
   PetscCheck(
       ReadRows(root, "rank_counts", H5T_NATIVE_INT64, counts.data(), counts.size(), 0, 0) >= 0,
       comm, PETSC_ERR_FILE_READ, "cannot read checkpoint %s: dataset /rank_counts", file_name);
@@ -250,22 +251,36 @@ PetscErrorCode ReadCheckpoint(
   Hdf5Id group(H5Gopen2(root, "particles", H5P_DEFAULT));
   PetscCheck(group.valid(), comm, PETSC_ERR_FILE_UNEXPECTED,
              "cannot read checkpoint %s: group /particles is missing", file_name);
+  // Every field's shape first, so that no memory is sized by n_particles unless the datasets
+  // hold that many rows.
   *particles = sph::Particles();
+  PetscErrorCode check_error = 0;  // the first failed shape check (already reported)
+  particles->ForEachField([&](const char* name, auto& field) {
+    using Value = typename std::decay_t<decltype(field)>::value_type;
+    if (!check_error)
+      check_error = check_dataset(group.get(), "/particles/", name, Hdf5NativeType<Value>(),
+                                  n_particles, nullptr);
+  });
+  PetscCall(check_error);
+  std::size_t bytes_per_particle = 0;
+  particles->ForEachField(
+      [&](const char*, auto& field) { bytes_per_particle += sizeof(field[0]); });
+  const double needed = (double)rows.count * (double)bytes_per_particle;
+  const double memory = (double)sysconf(_SC_PHYS_PAGES) * (double)sysconf(_SC_PAGE_SIZE);
+  PetscCheck(memory <= 0 || needed < 0.5 * memory, comm, PETSC_ERR_FILE_UNEXPECTED,
+             "cannot read checkpoint %s: %llu particles on this rank need %.3g GB, more than half "
+             "of this machine's %.3g GB",
+             file_name, (unsigned long long)rows.count, needed / 1e9, memory / 1e9);
   particles->dim = dim;
   particles->Resize(rows.count);
   particles->n_owned = rows.count;
-  PetscErrorCode check_error = 0;  // the first failed shape check (already reported)
   bool read_failed = false;
   particles->ForEachField([&](const char* name, auto& field) {
     using Value = typename std::decay_t<decltype(field)>::value_type;
-    if (check_error || read_failed) return;
-    check_error = check_dataset(group.get(), "/particles/", name, Hdf5NativeType<Value>(),
-                                n_particles, nullptr);
-    if (check_error) return;
+    if (read_failed) return;
     read_failed = ReadRows(group.get(), name, Hdf5NativeType<Value>(), field.data(), rows.count, 0,
                            rows.first) < 0;
   });
-  PetscCall(check_error);
   PetscCheck(!read_failed, comm, PETSC_ERR_FILE_READ,
              "cannot read checkpoint %s: a /particles dataset could not be read", file_name);
   if (info) {
