@@ -19,9 +19,10 @@ namespace {
 const char* const kHourglassNames[] = {"viscous", "stiffness"};
 const char* const kPressureNames[] = {"constant", "ramp", "exponential"};
 const char* const kAnalysisNames[] = {"explicit", "implicit", "static"};
-const char* const kProfileNames[] = {"uniform", "gaussian"};
+const char* const kProfileNames[] = {"uniform", "gaussian", "charge"};
 const char* const kDofNames[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
 const char* const kPlateElementNames[] = {"quad", "triangle"};
+const char* const kFootprintNames[] = {"cap", "detonation"};
 
 // Parses "clamped", "simply_supported", "symmetry" (built-in edges only) or a dof list.
 PetscErrorCode ParseBoundaryCondition(MPI_Comm comm, const std::string& set_name,
@@ -138,6 +139,9 @@ PetscErrorCode ReadShellStructure(MPI_Comm comm, ShellSettings* settings,
   char buffer[PETSC_MAX_PATH_LEN];
   PetscBool found;
   PetscFunctionBeginUser;
+  ChargeLoad& charge = settings->charge;
+  bool charge_given = false;  // any -shell_charge_* option
+  PetscBool centre_given = PETSC_FALSE;
   PetscOptionsBegin(comm, "shell_", "Shell structure (either shell solver)", nullptr);
   PetscCall(PetscOptionsString("-mesh", "Gmsh .msh file of the shell (default: built-in plate)",
                                nullptr, "", buffer, sizeof(buffer), &found));
@@ -206,9 +210,10 @@ PetscErrorCode ReadShellStructure(MPI_Comm comm, ShellSettings* settings,
                              settings->pressure_time, &settings->pressure_time, nullptr));
   PetscInt profile = static_cast<PetscInt>(settings->pressure_profile);
   PetscCall(PetscOptionsEList("-pressure_profile",
-                              "Spatial shape of the pressure: uniform, or gaussian "
-                              "exp(-|x - centre|^2 / radius^2)",
-                              nullptr, kProfileNames, 2, kProfileNames[profile], &profile,
+                              "Spatial shape of the pressure: uniform, gaussian "
+                              "exp(-|x - centre|^2 / radius^2), or charge (the free-field load law "
+                              "of a TNT charge, -shell_charge_*)",
+                              nullptr, kProfileNames, 3, kProfileNames[profile], &profile,
                               nullptr));
   settings->pressure_profile = static_cast<PressureProfile>(profile);
   for (int d = 0; d < 3; ++d)
@@ -222,6 +227,70 @@ PetscErrorCode ReadShellStructure(MPI_Comm comm, ShellSettings* settings,
                                   nullptr, settings->pressure_centre, &n, nullptr));
   PetscCall(PetscOptionsReal("-pressure_radius", "Radius r of the gaussian pressure [m]", nullptr,
                              settings->pressure_radius, &settings->pressure_radius, nullptr));
+  // The charge of -shell_pressure_profile charge (its default centre needs its radius: below).
+  auto note = [&charge_given](PetscBool given) { charge_given = charge_given || given; };
+  PetscCall(PetscOptionsReal("-charge_mass", "TNT mass W of -shell_pressure_profile charge [kg]",
+                             nullptr, charge.mass, &charge.mass, &found));
+  note(found);
+  n = 3;
+  PetscCall(PetscOptionsRealArray("-charge_centre",
+                                  "Charge centre x,y,z [m] (default: r0 below the built-in "
+                                  "plate's centre, touching its mid-surface)",
+                                  nullptr, charge.centre, &n, &centre_given));
+  PetscCall(CheckListLength(comm, "-shell_charge_centre", centre_given, n, 3, "x,y,z"));
+  note(centre_given);
+  n = 4;
+  PetscCall(PetscOptionsRealArray("-charge_law_near",
+                                  "Near law K [MPa],alpha,K_theta [ms/kg^(1/3)],beta: P_m = K "
+                                  "(W^(1/3)/R)^alpha, theta/W^(1/3) = K_theta (W^(1/3)/R)^beta",
+                                  nullptr, charge.law_near, &n, &list_set));
+  PetscCall(
+      CheckListLength(comm, "-shell_charge_law_near", list_set, n, 4, "K,alpha,K_theta,beta"));
+  note(list_set);
+  n = 4;
+  PetscCall(PetscOptionsRealArray("-charge_law_far",
+                                  "Far law K [MPa],alpha,K_theta [ms/kg^(1/3)],beta (beyond "
+                                  "-shell_charge_law_switch)",
+                                  nullptr, charge.law_far, &n, &list_set));
+  PetscCall(CheckListLength(comm, "-shell_charge_law_far", list_set, n, 4, "K,alpha,K_theta,beta"));
+  note(list_set);
+  PetscCall(PetscOptionsReal("-charge_law_switch",
+                             "Distance from the charge centre [charge radii] where the far law "
+                             "takes over",
+                             nullptr, charge.switch_radius, &charge.switch_radius, &found));
+  note(found);
+  PetscCall(PetscOptionsReal("-charge_cap",
+                             "Distance [charge radii] inside which P_m and theta are held at their "
+                             "values there (the footprint)",
+                             nullptr, charge.cap_radius, &charge.cap_radius, &found));
+  note(found);
+  PetscInt footprint = charge.detonation_footprint ? 1 : 0;
+  PetscCall(PetscOptionsEList("-charge_footprint",
+                              "Inside -shell_charge_cap: the law's value there (cap) or the "
+                              "detonation pressure (detonation)",
+                              nullptr, kFootprintNames, 2, kFootprintNames[footprint], &footprint,
+                              &found));
+  charge.detonation_footprint = footprint == 1;
+  note(found);
+  PetscCall(PetscOptionsReal("-charge_detonation_pressure",
+                             "Peak pressure inside the cap with -shell_charge_footprint detonation "
+                             "[Pa] (the built-in tnt's p_CJ)",
+                             nullptr, charge.detonation_pressure, &charge.detonation_pressure,
+                             &found));
+  note(found);
+  PetscCall(PetscOptionsReal("-charge_reflection",
+                             "Factor on the free-field pressure (2: rigid reflection)", nullptr,
+                             charge.reflection, &charge.reflection, &found));
+  note(found);
+  PetscCall(PetscOptionsReal("-charge_arrival_speed",
+                             "Arrival t_a = (R - r0)/speed [m/s] (0: the measured arrival table)",
+                             nullptr, charge.arrival_speed, &charge.arrival_speed, &found));
+  note(found);
+  PetscCall(PetscOptionsReal("-pressure_impedance",
+                             "Acoustic impedance rho c of the water on the loaded face [Pa s/m]: "
+                             "p - Z v_n, not below 0 (0: none; explicit analysis)",
+                             nullptr, settings->pressure_impedance, &settings->pressure_impedance,
+                             nullptr));
   n = 3;
   PetscCall(PetscOptionsRealArray("-area_load", "Load per unit area fx,fy,fz [Pa]", nullptr,
                                   settings->area_load, &n, nullptr));
@@ -305,17 +374,82 @@ PetscErrorCode ReadShellStructure(MPI_Comm comm, ShellSettings* settings,
       "-shell_pressure_time = %g is not allowed: must be > 0 for -shell_pressure_history %s",
       settings->pressure_time, kPressureNames[static_cast<int>(settings->pressure_history)]);
   PetscCheck(
-      settings->pressure_profile == PressureProfile::kUniform || settings->pressure_radius > 0.0,
+      settings->pressure_profile != PressureProfile::kGaussian || settings->pressure_radius > 0.0,
       comm, PETSC_ERR_USER_INPUT,
       "-shell_pressure_radius = %g is not allowed: must be > 0 for -shell_pressure_profile "
       "gaussian",
       settings->pressure_radius);
+  PetscCheck(std::isfinite(settings->pressure_impedance) && settings->pressure_impedance >= 0.0,
+             comm, PETSC_ERR_USER_INPUT,
+             "-shell_pressure_impedance = %g is not allowed: must be >= 0 (Pa s/m)",
+             settings->pressure_impedance);
+  PetscCheck(!charge_given || settings->pressure_profile == PressureProfile::kCharge, comm,
+             PETSC_ERR_USER_INPUT,
+             "-shell_charge_* options are only read with -shell_pressure_profile charge (it is "
+             "%s)",
+             kProfileNames[static_cast<int>(settings->pressure_profile)]);
+  if (settings->pressure_profile == PressureProfile::kCharge) {
+    PetscCheck(std::isfinite(charge.mass) && charge.mass > 0.0, comm, PETSC_ERR_USER_INPUT,
+               "-shell_charge_mass = %g is not allowed: must be > 0 (kg of TNT) for "
+               "-shell_pressure_profile charge",
+               charge.mass);
+    for (const auto& [option, law] :
+         {std::pair<const char*, const double*>{"near", charge.law_near},
+          {"far", charge.law_far}}) {
+      const bool finite = std::isfinite(law[0]) && std::isfinite(law[1]) && std::isfinite(law[2]) &&
+                          std::isfinite(law[3]);
+      PetscCheck(finite && law[0] > 0.0 && law[2] > 0.0, comm, PETSC_ERR_USER_INPUT,
+                 "-shell_charge_law_%s = %g,%g,%g,%g is not allowed: K and K_theta must be > 0, "
+                 "all finite",
+                 option, law[0], law[1], law[2], law[3]);
+    }
+    PetscCheck(
+        std::isfinite(charge.cap_radius) && charge.cap_radius >= 1.0, comm, PETSC_ERR_USER_INPUT,
+        "-shell_charge_cap = %g is not allowed: must be >= 1 (charge radii)", charge.cap_radius);
+    PetscCheck(std::isfinite(charge.switch_radius) && charge.switch_radius >= charge.cap_radius,
+               comm, PETSC_ERR_USER_INPUT,
+               "-shell_charge_law_switch = %g is not allowed: must be >= -shell_charge_cap (%g)",
+               charge.switch_radius, charge.cap_radius);
+    PetscCheck(std::isfinite(charge.detonation_pressure) && charge.detonation_pressure > 0.0, comm,
+               PETSC_ERR_USER_INPUT,
+               "-shell_charge_detonation_pressure = %g is not allowed: must be > 0 (Pa)",
+               charge.detonation_pressure);
+    PetscCheck(std::isfinite(charge.reflection) && charge.reflection > 0.0, comm,
+               PETSC_ERR_USER_INPUT, "-shell_charge_reflection = %g is not allowed: must be > 0",
+               charge.reflection);
+    PetscCheck(std::isfinite(charge.arrival_speed) && charge.arrival_speed >= 0.0, comm,
+               PETSC_ERR_USER_INPUT,
+               "-shell_charge_arrival_speed = %g is not allowed: must be >= 0 (m/s; 0: the "
+               "arrival table)",
+               charge.arrival_speed);
+    PetscCheck(centre_given || settings->mesh_file.empty(), comm, PETSC_ERR_USER_INPUT,
+               "-shell_pressure_profile charge with -shell_mesh needs -shell_charge_centre");
+    PetscCheck(
+        settings->pressure == 0.0 && settings->pressure_history == PressureHistory::kConstant, comm,
+        PETSC_ERR_USER_INPUT,
+        "-shell_pressure / -shell_pressure_history are not allowed with "
+        "-shell_pressure_profile charge: the charge's law gives the pressure and its history");
+  }
   // Unit axes of the built-in plate.
   for (double* axis : {settings->plate.axis_u, settings->plate.axis_v}) {
     const double norm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
     PetscCheck(norm > 0.0, comm, PETSC_ERR_USER_INPUT,
                "-shell_plate_axis_u/v must be non-zero vectors");
     for (int d = 0; d < 3; ++d) axis[d] /= norm;
+  }
+  // The charge's default centre: r0 below the built-in plate's centre, along -e3 = -(u x v).
+  if (!centre_given) {
+    const double* u = settings->plate.axis_u;
+    const double* v = settings->plate.axis_v;
+    double normal[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                        u[0] * v[1] - u[1] * v[0]};
+    const double length =
+        std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    const double radius = charge.mass > 0.0 ? ChargeRadius(charge.mass) : 0.0;
+    for (int d = 0; d < 3; ++d)
+      charge.centre[d] = settings->plate.origin[d] + 0.5 * settings->plate.size[0] * u[d] +
+                         0.5 * settings->plate.size[1] * v[d] -
+                         (length > 0.0 ? radius * normal[d] / length : 0.0);
   }
   // The parts' solids, read once by the material library (the run's, else one read here).
   materials::MaterialLibrary own_library;
@@ -399,6 +533,11 @@ PetscErrorCode ReadFemSettings(MPI_Comm comm, ShellSettings* settings) {
              "-fem_mass_scaling_dt = %g is not allowed: must be >= 0", settings->mass_scaling_dt);
   PetscCheck(settings->fixed_dt >= 0.0, comm, PETSC_ERR_USER_INPUT,
              "-fem_dt = %g is not allowed: must be >= 0", settings->fixed_dt);
+  PetscCheck(settings->pressure_impedance == 0.0 || settings->analysis == ShellAnalysis::kExplicit,
+             comm, PETSC_ERR_USER_INPUT,
+             "-shell_pressure_impedance is not allowed with -fem_analysis %s: the radiation term "
+             "needs the explicit analysis's velocities",
+             kAnalysisNames[static_cast<int>(settings->analysis)]);
   PetscFunctionReturn(0);
 }
 
@@ -411,11 +550,62 @@ PetscErrorCode ReadShellSettings(MPI_Comm comm, ShellSettings* settings,
 }
 
 double PressureProfileFactor(const ShellSettings& settings, const double x[3]) {
-  if (settings.pressure_profile == PressureProfile::kUniform) return 1.0;
+  if (settings.pressure_profile != PressureProfile::kGaussian)
+    return 1.0;  // (charge: ChargePressure)
   double distance_squared = 0.0;
   for (int d = 0; d < 3; ++d)
     distance_squared += (x[d] - settings.pressure_centre[d]) * (x[d] - settings.pressure_centre[d]);
   return std::exp(-distance_squared / (settings.pressure_radius * settings.pressure_radius));
+}
+
+double ChargeRadius(double mass) {
+  constexpr double kPi = 3.14159265358979323846;
+  constexpr double kTntDensity = 1630.0;  // the built-in tnt's rho0 (materials/material_library)
+  return std::cbrt(3.0 * mass / (4.0 * kPi * kTntDensity));
+}
+
+void ChargeLawAt(const ChargeLoad& charge, double distance, double* peak, double* theta,
+                 double* arrival) {
+  const double scale = std::cbrt(charge.mass);  // W^(1/3) [kg^(1/3)]
+  const double radius = ChargeRadius(charge.mass);
+  const double scaled = distance / radius;  // R/r0
+  // P_m and theta from the law at max(R, cap r0): the near law below the switch, the far beyond.
+  const double held = std::max(scaled, charge.cap_radius) * radius;
+  const double* law =
+      std::max(scaled, charge.cap_radius) < charge.switch_radius ? charge.law_near : charge.law_far;
+  const bool footprint = charge.detonation_footprint && scaled < charge.cap_radius;
+  *peak = footprint ? charge.detonation_pressure : 1e6 * law[0] * std::pow(scale / held, law[1]);
+  *theta = 1e-3 * scale * law[2] * std::pow(scale / held, law[3]);
+  // Arrival: the peak times of the free-field study (1 kg, r0/24; docs/cases/free_field_load.md,
+  // "Pulse shape") at 1.5-12 r0, scaled by W^(1/3), with the detonation front's r0/D (D = 6930
+  // m/s, the built-in tnt's) at the charge surface and R/D inside it, the last segment's speed
+  // beyond 12 r0; or (R - r0)/arrival_speed.
+  if (charge.arrival_speed > 0.0) {
+    *arrival = std::max(distance - radius, 0.0) / charge.arrival_speed;
+    return;
+  }
+  constexpr double kDetonationSpeed = 6930.0;
+  static const double table[][2] = {{0.0, 0.0},   {1.0, 1e6 * ChargeRadius(1.0) / kDetonationSpeed},
+                                    {1.5, 15.7},  {2.0, 24.9},
+                                    {3.0, 47.5},  {4.0, 73.5},
+                                    {5.0, 101.5}, {6.0, 131.0},
+                                    {8.0, 192.6}, {10.0, 256.5},
+                                    {12.0, 321.9}};
+  constexpr int kRows = sizeof(table) / sizeof(table[0]);
+  int row = 1;
+  while (row < kRows - 1 && scaled > table[row][0]) ++row;
+  const double fraction = (scaled - table[row - 1][0]) / (table[row][0] - table[row - 1][0]);
+  const double microseconds = table[row - 1][1] + fraction * (table[row][1] - table[row - 1][1]);
+  *arrival = 1e-6 * scale * microseconds;
+}
+
+double ChargePressure(const ChargeLoad& charge, double distance, double time) {
+  double peak, theta, arrival;
+  ChargeLawAt(charge, distance, &peak, &theta, &arrival);
+  if (time < arrival) return 0.0;
+  const bool footprint =
+      charge.detonation_footprint && distance < charge.cap_radius * ChargeRadius(charge.mass);
+  return (footprint ? 1.0 : charge.reflection) * peak * std::exp(-(time - arrival) / theta);
 }
 
 double PressureAt(const ShellSettings& settings, double time) {

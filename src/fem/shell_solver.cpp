@@ -107,12 +107,20 @@ PetscErrorCode ShellSolver::Setup(MPI_Comm comm, const ShellSettings& settings) 
   cell_work_trial_.assign(n_cells_, 0.0);
   cell_failed_points_.assign(n_cells_, 0);
   cell_pressure_factor_.assign(n_cells_, 1.0);
+  cell_charge_distance_.clear();
   for (PetscInt cell = 0; cell < n_cells_; ++cell) {
     double centroid[3] = {0.0, 0.0, 0.0};
     for (int i = 0; i < 4; ++i)
       for (int d = 0; d < 3; ++d)
         centroid[d] += CornerShares(cell)[i] * reference_[3 * cell_nodes_[4 * cell + i] + d];
     cell_pressure_factor_[cell] = PressureProfileFactor(settings_, centroid);
+    if (settings_.pressure_profile == PressureProfile::kCharge) {
+      double distance_squared = 0.0;
+      for (int d = 0; d < 3; ++d)
+        distance_squared +=
+            (centroid[d] - settings_.charge.centre[d]) * (centroid[d] - settings_.charge.centre[d]);
+      cell_charge_distance_.push_back(std::sqrt(distance_squared));
+    }
   }
   part_wave_speed_.clear();
   for (const ShellPart& part : settings_.parts)
@@ -439,8 +447,13 @@ PetscErrorCode ShellSolver::ComputeForces(PetscReal time, Vec position, Vec acce
   // Surface loads (pressure, area load) only when there are any: otherwise the load is the
   // external nodal-force Vec alone, and its assembly is skipped.
   const double pressure = PressureAt(settings_, time);
-  const bool surface_loads = pressure != 0.0 || settings_.area_load[0] != 0.0 ||
-                             settings_.area_load[1] != 0.0 || settings_.area_load[2] != 0.0;
+  const bool charge = settings_.pressure_profile == PressureProfile::kCharge;
+  // The water's radiation term -Z v_n with the lagged normal velocity v^(n-1/2) (the damping's).
+  const double impedance = settings_.pressure_impedance;
+  const bool surface_loads = pressure != 0.0 || charge || impedance > 0.0 ||
+                             settings_.area_load[0] != 0.0 || settings_.area_load[1] != 0.0 ||
+                             settings_.area_load[2] != 0.0;
+  const double lagged_dt = last_step_dt();
   if (surface_loads) PetscCall(VecZeroEntries(local_load_));
   const PetscScalar *u, *u_committed;
   PetscScalar *force, *load;
@@ -506,15 +519,27 @@ PetscErrorCode ShellSolver::ComputeForces(PetscReal time, Vec position, Vec acce
     cell_work_trial_[cell] = result.internal_work + result.hourglass_work;
     min_time = std::min(min_time, cell_time_scale_[cell] * result.characteristic_length /
                                       part_wave_speed_[cell_part_[cell]]);
+    // The element's pressure: the profile's (or the charge law's at its distance), less the
+    // water's radiation term and not below 0 where an impedance is given.
+    double cell_pressure = charge
+                               ? ChargePressure(settings_.charge, cell_charge_distance_[cell], time)
+                               : pressure * cell_pressure_factor_[cell];
+    if (surface_loads && impedance > 0.0) {
+      double normal_velocity = 0.0;
+      for (int i = 0; lagged_dt > 0.0 && i < 4; ++i)
+        for (int d = 0; d < 3; ++d)
+          normal_velocity +=
+              CornerShares(cell)[i] * increments[i][d] * result.normal[d] / lagged_dt;
+      cell_pressure = std::max(cell_pressure - impedance * normal_velocity, 0.0);
+    }
     for (int i = 0; i < 4; ++i) {
       const PetscInt node = cell_nodes_[4 * cell + i];
       for (int d = 0; d < 6; ++d) force[6 * node + d] -= result.nodal_force[i][d];
       // Pressure along the normal and the area load: a quarter of the element's per node (a third
       // per node of a triangle).
       for (int d = 0; surface_loads && d < 3; ++d)
-        load[6 * node + d] +=
-            CornerShares(cell)[i] * result.area *
-            (pressure * cell_pressure_factor_[cell] * result.normal[d] + settings_.area_load[d]);
+        load[6 * node + d] += CornerShares(cell)[i] * result.area *
+                              (cell_pressure * result.normal[d] + settings_.area_load[d]);
     }
   }
   PetscCall(VecRestoreArray(local_load_, &load));

@@ -23,8 +23,45 @@ enum class ShellAnalysis { kExplicit, kImplicit, kStatic };
 enum class PressureHistory { kConstant, kRamp, kExponential };
 
 // Spatial shape of the pressure: uniform, or p(x) = P(t) exp(-|x - c|^2 / r^2) about a centre c
-// (the footprint of a contact charge), evaluated at each element's reference centroid.
-enum class PressureProfile { kUniform, kGaussian };
+// (the footprint of a contact charge), evaluated at each element's reference centroid; or the
+// free-field load law of a TNT charge (ChargeLoad), whose history differs from element to element.
+enum class PressureProfile { kUniform, kGaussian, kCharge };
+
+// -shell_pressure_profile charge: the near-field load law of a spherical TNT charge in water
+// (cases/free_field_load, docs/cases/free_field_load.md), applied without fluid. At distance R from
+// the charge centre: p(t) = reflection P_m(R) exp(-(t - t_a(R))/theta(R)) for t >= t_a(R), else 0,
+// with P_m = K (W^(1/3)/R)^alpha [MPa] and theta/W^(1/3) = K_theta (W^(1/3)/R)^beta
+// [ms/kg^(1/3)] (W in kg, R in m) from the near law below switch_radius r0 and the far law beyond;
+// inside cap_radius r0 (the footprint, where the law was not fitted) P_m and theta are held at
+// their values there, or the peak is the detonation pressure. Docs: docs/theory/shell.md, "Charge
+// load".
+struct ChargeLoad {
+  double mass = 0.0;  // -shell_charge_mass W [kg] of TNT
+  // -shell_charge_centre [m] (default: r0 below the built-in plate's centre)
+  double centre[3] = {0.0, 0.0, 0.0};
+  // {K [MPa], alpha, K_theta [ms/kg^(1/3)], beta}: the 1D spherical r0/160 fits of 1.5-6 r0 and
+  // of 6-12 r0 (docs/cases/free_field_load.md, "Fitted constants").
+  double law_near[4] = {22.6, 1.928, 0.424, -1.57};   // -shell_charge_law_near
+  double law_far[4] = {45.9, 1.381, 0.0966, -0.479};  // -shell_charge_law_far
+  double switch_radius = 6.0;  // -shell_charge_law_switch [r0]: near law below, far law beyond
+  double cap_radius = 1.5;     // -shell_charge_cap [r0]: P_m, theta held below it (the footprint)
+  double reflection = 2.0;     // -shell_charge_reflection: factor on the free-field pressure
+  double arrival_speed = 0.0;  // -shell_charge_arrival_speed [m/s]; 0: the measured arrival table
+  // -shell_charge_footprint detonation: inside cap_radius the peak is the detonation pressure
+  // (applied as it is, without the reflection factor) instead of the law's value at the cap.
+  bool detonation_footprint = false;
+  double detonation_pressure = 21.0e9;  // -shell_charge_detonation_pressure [Pa] (tnt's p_CJ)
+};
+
+// The charge radius r0 [m] of W kg of TNT (a sphere of the built-in tnt's 1630 kg/m^3).
+double ChargeRadius(double mass);
+// The law at distance R [m]: peak overpressure [Pa] (without the reflection factor; inside the cap
+// with the detonation footprint, the detonation pressure), decay time theta [s] and arrival time
+// [s] (the law's own figures, the cap applied).
+void ChargeLawAt(const ChargeLoad& charge, double distance, double* peak, double* theta,
+                 double* arrival);
+// The pressure the law applies at distance R [m] at time t [s] (reflection included).
+double ChargePressure(const ChargeLoad& charge, double distance, double time);
 
 // The run's energy budget [J] (global sums). Balance: kinetic + internal + hourglass + damped
 // - external_work = initial kinetic.
@@ -71,6 +108,10 @@ struct ShellSettings {
   PressureProfile pressure_profile = PressureProfile::kUniform;  // -shell_pressure_profile
   double pressure_centre[3] = {0.0, 0.0, 0.0};  // -shell_pressure_centre (default: plate centre)
   double pressure_radius = 0.0;                 // -shell_pressure_radius r [m] (gaussian)
+  ChargeLoad charge;                            // -shell_charge_* (profile charge)
+  // -shell_pressure_impedance Z [Pa s/m]: the water's rho c on the loaded face, p - Z v_n (v_n the
+  // element's normal velocity), not below 0 (the water cavitates); 0: none. Explicit only.
+  double pressure_impedance = 0.0;
   double area_load[3] = {0.0, 0.0, 0.0};
   double initial_velocity[3] = {0.0, 0.0, 0.0};
   double damping = 0.0;  // mass-proportional damping [1/s]
@@ -278,6 +319,7 @@ class ShellSolver {
   std::vector<char> eroded_;                         // per cell
   std::vector<double> cell_work_, cell_work_trial_;  // work done on each cell [J]
   std::vector<double> cell_pressure_factor_;         // profile factor at each reference centroid
+  std::vector<double> cell_charge_distance_;  // profile charge: R from each reference centroid [m]
   std::vector<int> cell_failed_points_;  // points with damage >= 1 at the last force evaluation
   std::vector<std::array<double, 4>>
       local_eroded_;  // (time, centroid) of cells eroded here  // nodal mass and rotational inertia
