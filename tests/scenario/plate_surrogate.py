@@ -37,14 +37,15 @@ def check(condition, message):
 def run(footprint):
     out = os.path.abspath(f"plate_surrogate_{footprint}")
     shutil.rmtree(out, ignore_errors=True)
-    proc = subprocess.run([sys.executable, SCRIPT, "--undex", args.undex, "--quick", "--footprint",
-                           footprint, "--out", out], capture_output=True, text=True, timeout=300)
+    proc = subprocess.run([sys.executable, SCRIPT, "--undex", args.undex, "--quick", "--footprints",
+                           footprint, "--impedances", "water", "--out", out], capture_output=True,
+                          text=True, timeout=300)
     if proc.returncode != 0:
         print(proc.stdout[-4000:], proc.stderr[-4000:])
         sys.exit(1)
     with open(os.path.join(out, "surrogate.json")) as handle:
         row = json.load(handle)["surrogate"][0]
-    with open(os.path.join(out, "cells20", "summary.json")) as handle:
+    with open(os.path.join(out, f"{footprint}_z1.48e+06", "cells20", "summary.json")) as handle:
         summary = json.load(handle)
     return row, summary
 
