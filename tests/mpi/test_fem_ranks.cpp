@@ -1,6 +1,6 @@
 // The FEM shell solver gives the same answer on 1 rank and on all ranks of the world
-// communicator (dynamic elastoplastic runs of a quad and of a triangle plate compared to
-// round-off).
+// communicator (dynamic elastoplastic runs of a quad and of a triangle plate, and of a plate under
+// a charge's load law, compared to round-off).
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
@@ -167,6 +167,24 @@ TEST(FemRanks, MixedGmshMeshAgreesOnOneRankAndAllRanksToRoundOff) {
   PetscPrintf(PETSC_COMM_WORLD, "mixed mesh centre deflection: all ranks %.17g, one rank %.17g\n",
               parallel.centre_deflection, serial.centre_deflection);
   ExpectRunsAgree(parallel, serial, 1e-12);
+}
+
+TEST(FemRanks, ChargeLoadWithRadiationAgreesOnOneRankAndAllRanks) {
+  // -shell_pressure_profile charge (each cell's own history from its distance) with the radiation
+  // term (each cell's own normal velocity): 50 g of TNT 0.1 m below the clamped plate's centre.
+  const std::string charge =
+      "-shell_plate_size 0.5,0.5 -shell_plate_cells 10,10 -shell_part_plate_thickness 0.005 "
+      "-shell_bc_edge_xmin clamped -shell_bc_edge_xmax clamped -shell_bc_edge_ymin clamped "
+      "-shell_bc_edge_ymax clamped -shell_pressure_profile charge -shell_charge_mass 0.05 "
+      "-shell_charge_centre 0.25,0.25,-0.1 -shell_pressure_impedance 1.48e6 "
+      "-fem_erosion_fraction 0 -material_steel_rate_law none";
+  const RunResult parallel = RunShell(PETSC_COMM_WORLD, charge);
+  const RunResult serial = RunShell(PETSC_COMM_SELF, charge);
+  ASSERT_GT(serial.plastic_strain, 0.0);
+  ASSERT_GT(serial.centre_deflection, 1e-3);  // pushed away from the charge
+  PetscPrintf(PETSC_COMM_WORLD, "charge centre deflection: all ranks %.17g, one rank %.17g\n",
+              parallel.centre_deflection, serial.centre_deflection);
+  ExpectRunsAgree(parallel, serial, 1e-10);
 }
 
 }  // namespace
