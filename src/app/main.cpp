@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   if (PetscInitialize(&argc, &argv, nullptr, kHelp)) return 1;
   PetscErrorCode ierr = undex::InstallErrorHandler();
   if (!ierr) ierr = undex::InsertOptionsFiles(PETSC_COMM_WORLD, options_files, argc, argv);
+  if (!ierr) ierr = undex::CheckFiniteNumbers(PETSC_COMM_WORLD);
   if (!ierr) ierr = undex::RunDriver(PETSC_COMM_WORLD, options_files);
   const PetscErrorCode finalize_error = PetscFinalize();
   return (ierr || finalize_error) ? 1 : 0;

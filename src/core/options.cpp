@@ -2,6 +2,8 @@
 #include "core/options.hpp"
 
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -76,6 +78,37 @@ PetscErrorCode InsertOptionsFiles(MPI_Comm comm, const std::vector<std::string>&
                "-options_file %s: malformed options file (PETSc could not parse it)", file.c_str());
   }
   if (!files.empty() && argc > 1) PetscCall(PetscOptionsInsertArgs(nullptr, argc - 1, argv + 1));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CheckFiniteNumbers(MPI_Comm comm) {
+  char* all = nullptr;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetAll(nullptr, &all));
+  std::istringstream stream(all ? all : "");
+  std::string name, token, bad_name, bad_value;
+  while (stream >> token && bad_name.empty()) {
+    char* end = nullptr;
+    std::strtod(token.c_str(), &end);
+    const bool number = end && *end == '\0';  // -inf and -nan are values, not names
+    if (token.size() > 1 && token[0] == '-' && std::isalpha((unsigned char)token[1]) && !number) {
+      name = token;
+      continue;
+    }
+    std::istringstream items(token);
+    for (std::string item; std::getline(items, item, ',') && bad_name.empty();) {
+      char* end = nullptr;
+      const double number = std::strtod(item.c_str(), &end);
+      if (!item.empty() && end && *end == '\0' && !std::isfinite(number)) {
+        bad_name = name;
+        bad_value = token;
+      }
+    }
+  }
+  PetscCall(PetscFree(all));
+  PetscCheck(bad_name.empty(), comm, PETSC_ERR_USER_INPUT,
+             "%s = %s is not allowed: no option takes an infinite or NaN number", bad_name.c_str(),
+             bad_value.c_str());
   PetscFunctionReturn(0);
 }
 

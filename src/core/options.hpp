@@ -17,6 +17,11 @@ PetscErrorCode InsertOptionsFiles(MPI_Comm comm, const std::vector<std::string>&
 // that the driver can load them itself after installing its error handler.
 std::vector<std::string> ExtractOptionsFiles(int* argc, char** argv);
 
+// Fails with "-name = value is not allowed" for the first option whose value, or an item of its
+// comma-separated list, is a number that is not finite (inf, -inf, nan in any spelling strtod
+// reads): no option takes one, and one read unchecked would poison a run. Collective on comm.
+PetscErrorCode CheckFiniteNumbers(MPI_Comm comm);
+
 // Fails with "unknown option -name" for the first option in the database that no module read.
 // Collective on comm.
 PetscErrorCode CheckAllOptionsUsed(MPI_Comm comm);
