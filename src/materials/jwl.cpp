@@ -39,8 +39,8 @@ PetscErrorCode Jwl::SetFromOptions(PetscOptionItems* PetscOptionsObject, const s
   PetscCheck(constants_.R2 > 0.0, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT,
              "-%sR2 = %g is not allowed: the JWL R2 must be > 0", p, constants_.R2);
   PetscCheck(constants_.R1 > constants_.R2, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT,
-             "-%sR1 = %g is not allowed: the JWL rates must satisfy R1 > R2 (R2 = %g)", p,
-             constants_.R1, constants_.R2);
+             "-%sR1 = %g is not allowed with -%sR2 = %g: the JWL rates must satisfy R1 > R2", p,
+             constants_.R1, p, constants_.R2);
   PetscCheck(constants_.omega > 0.0, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT,
              "-%somega = %g is not allowed: the JWL omega must be > 0", p, constants_.omega);
   PetscCheck(constants_.e0 > 0.0, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT,

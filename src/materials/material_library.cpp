@@ -61,7 +61,8 @@ PetscErrorCode MaterialLibrary::SetFromOptions(MPI_Comm comm) {
                                  builtin ? eos_type.c_str() : "", chosen, sizeof(chosen), &set));
     if (!set) PetscCall(PetscStrncpy(chosen, eos_type.c_str(), sizeof(chosen)));
     PetscCheck(builtin || set, comm, PETSC_ERR_USER_INPUT,
-               "material %s is not built in: set -%seos (one of %s) for a fluid or -%smodel "
+               "material %s of -materials is not built in: set -%seos (one of %s) for a fluid or "
+               "-%smodel "
                "(elastic or j2) for a solid",
                name.c_str(), prefix.c_str(), JoinNames(types).c_str(), prefix.c_str());
     eos = CreateEos(chosen);

@@ -185,9 +185,11 @@ PetscErrorCode SolidParametersSetFromOptions(PetscOptionItems* PetscOptionsObjec
         const double strain =
             material.failure_d1 + material.failure_d2 * std::exp(material.failure_d3 * triaxiality);
         PetscCheck(strain > 0.0, comm, PETSC_ERR_USER_INPUT,
-                   "-%sfailure_d1 = %g is not allowed with d2 = %g, d3 = %g: the failure strain "
-                   "d1 + d2 exp(d3 eta) must be > 0 for eta in [%g, 2/3] (it is %g at eta = %g)",
-                   prefix.c_str(), material.failure_d1, material.failure_d2, material.failure_d3,
+                   "-%sfailure_d1 = %g is not allowed with -%sfailure_d2 = %g, -%sfailure_d3 = %g "
+                   "and -%sfailure_triaxiality_cutoff = %g: the failure strain d1 + d2 exp(d3 "
+                   "eta) must be > 0 for eta in [cut-off, 2/3] (it is %g at eta = %g)",
+                   prefix.c_str(), material.failure_d1, prefix.c_str(), material.failure_d2,
+                   prefix.c_str(), material.failure_d3, prefix.c_str(),
                    material.failure_triaxiality_cutoff, strain, triaxiality);
       }
     }
