@@ -436,7 +436,14 @@ PetscErrorCode CreateFreeField(MPI_Comm comm, const materials::MaterialLibrary& 
   long long n_axis[3] = {1, 1, 1};
   long long n_total = 1;
   for (int axis = 0; axis < dim; ++axis) {
-    n_axis[axis] = std::max(1LL, std::llround((upper[axis] - lower[axis]) / spacing));
+    // Counted in double first: a box of overflowing extent must not wrap the count.
+    const double n_cells = (upper[axis] - lower[axis]) / spacing;
+    PetscCheck(std::isfinite(n_cells) && n_cells * (double)n_total <= (double)kMaxLatticePoints,
+               comm, PETSC_ERR_USER_INPUT,
+               "-sph_dx = %g is not allowed with a water box of %g m along axis %d (-water_box, "
+               "else 10 radii of -charge_radius or -charge_mass): more than %lld particles",
+               spacing, upper[axis] - lower[axis], axis, kMaxLatticePoints);
+    n_axis[axis] = std::max(1LL, std::llround(n_cells));
     n_total *= n_axis[axis];
     PetscCheck(n_total <= kMaxLatticePoints, comm, PETSC_ERR_USER_INPUT,
                "-sph_dx = %g is not allowed: the water box needs more than %lld particles", spacing,
