@@ -22,6 +22,10 @@ struct Schedule {
   long checkpoints_written = 0;
 };
 
+// The most fields.h5 frames and checkpoints a run's intervals may ask for.
+constexpr double kMaxFrames = 1e5;
+constexpr double kMaxCheckpoints = 1e6;
+
 const char* const kScheduleNames[] = {"next_output_time", "next_checkpoint_time",
                                       "checkpoints_written"};
 
@@ -92,6 +96,18 @@ PetscErrorCode RunScene(MPI_Comm comm, const std::string& scene_name, const RunC
   const double end_time = context.end_time > 0 ? context.end_time : run->default_end_time();
   const double output_interval =
       context.output_interval > 0 ? context.output_interval : end_time / 20.0;
+  // Frames and checkpoints counted before the run: an interval far below the end time would
+  // write without end (and t + interval == t never advances the schedule).
+  PetscCheck(end_time / output_interval <= kMaxFrames, comm, PETSC_ERR_USER_INPUT,
+             "-output_interval = %g is not allowed: %g frames to the end time %g s, more than %.0f",
+             output_interval, end_time / output_interval, end_time, kMaxFrames);
+  PetscCheck(
+      context.checkpoint_interval <= 0 || end_time / context.checkpoint_interval <= kMaxCheckpoints,
+      comm, PETSC_ERR_USER_INPUT,
+      "-checkpoint_interval = %g is not allowed: %g checkpoints to the end time %g s, more "
+      "than %.0f",
+      context.checkpoint_interval, end_time / context.checkpoint_interval, end_time,
+      kMaxCheckpoints);
   if (restarting) {
     sph::Particles particles;
     io::CheckpointState state;
