@@ -40,6 +40,9 @@ struct DomainSpec {
   // whose structure lies across an axis keeps that axis uncut, so the structure's wall work
   // is shared by the ranks (plate_charge: x and y).
   std::array<bool, 3> cut_axes{true, true, true};
+  // The scene's options that set the box and its particle count, for messages (e.g. "-box_n,
+  // -box_length"); empty: none named.
+  std::string box_options;
 };
 
 // What a ghost is to ListTranslatedPairsOnce (neighbour_list.hpp): a mirror image (wall,

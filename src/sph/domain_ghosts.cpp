@@ -71,10 +71,12 @@ PetscErrorCode Domain::BuildGhosts(Particles* particles, double width) {
     const bool closed = spec_.boundary[axis][0] != BoundaryKind::kOpen ||
                         spec_.boundary[axis][1] != BoundaryKind::kOpen;
     PetscCheck(!closed || width < length, comm_, PETSC_ERR_USER_INPUT,
-               "ghost width (kernel support) %g is not allowed: must be below the box length %g "
-               "along %s (%s/%s boundaries)",
+               "ghost width (kernel support, -sph_h_factor) %g is not allowed: must be below the "
+               "box length %g along %s (%s/%s boundaries%s%s): fewer particles across than the "
+               "kernel spans",
                width, length, kAxisNames[axis], BoundaryKindName(spec_.boundary[axis][0]),
-               BoundaryKindName(spec_.boundary[axis][1]));
+               BoundaryKindName(spec_.boundary[axis][1]),
+               spec_.box_options.empty() ? "" : "; the box from ", spec_.box_options.c_str());
   }
   // A copied Domain shares the plan until one of them builds: then it gets its own.
   if (!ghost_plan_ || ghost_plan_.use_count() > 1) ghost_plan_ = std::make_shared<GhostPlan>();

@@ -324,8 +324,9 @@ TEST(Domain, BuildGhostsRejectsWidthAboveBoxLength) {
   PetscPopErrorHandler();
   EXPECT_NE(error, 0);
   EXPECT_EQ(message,
-            "ghost width (kernel support) 1.5 is not allowed: must be below the box length 1. "
-            "along x (periodic/periodic boundaries)");
+            "ghost width (kernel support, -sph_h_factor) 1.5 is not allowed: must be below the "
+            "box length 1. along x (periodic/periodic boundaries): fewer particles across than "
+            "the kernel spans");
 }
 
 // After Redistribute every particle is owned once, inside its rank's region, in the box (wrapped

@@ -96,6 +96,7 @@ PetscErrorCode CreateBlast(MPI_Comm comm, const materials::MaterialLibrary& mate
     AppendParticle(state, &scene->particles);
   }
   scene->domain.dim = static_cast<int>(dim);
+  scene->domain.box_options = "-blast_n, -blast_box";
   const sph::BoundaryKind side =
       boundary == 0 ? sph::BoundaryKind::kWall : sph::BoundaryKind::kOpen;
   for (int axis = 0; axis < 3; ++axis) {

@@ -71,6 +71,7 @@ PetscErrorCode CreatePeriodicBox(MPI_Comm comm, const materials::MaterialLibrary
     AppendParticle(state, &scene->particles);
   }
   scene->domain.dim = static_cast<int>(dim);
+  scene->domain.box_options = "-box_n, -box_length";
   for (int axis = 0; axis < 3; ++axis) {
     scene->domain.lower[axis] = 0.0;
     scene->domain.upper[axis] = length;

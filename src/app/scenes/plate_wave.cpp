@@ -217,6 +217,7 @@ PetscErrorCode CreatePlateWave(MPI_Comm comm, const materials::MaterialLibrary& 
     top = thickness + n_back * spacing;
   }
   scene->domain.dim = 3;
+  scene->domain.box_options = "-wave_column_particles, -sph_dx";
   scene->domain.lower = {0.0, 0.0, -length};
   scene->domain.upper = {width, width, top};
   scene->domain.boundary[0] = {sph::BoundaryKind::kSymmetry, sph::BoundaryKind::kSymmetry};

@@ -111,6 +111,7 @@ PetscErrorCode CreateShockTube(MPI_Comm comm, const materials::MaterialLibrary& 
   }
   const double length = range[1] - range[0];
   scene->domain.dim = 1;
+  scene->domain.box_options = "-shock_tube_range, -shock_tube_n_left";
   scene->domain.lower = {range[0], -0.5 * length, -0.5 * length};
   scene->domain.upper = {range[1], 0.5 * length, 0.5 * length};
   const sph::BoundaryKind end = boundary == 0 ? sph::BoundaryKind::kWall : sph::BoundaryKind::kOpen;
