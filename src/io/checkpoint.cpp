@@ -81,6 +81,23 @@ bool WriteFile(MPI_Comm comm, const std::string& path, const sph::Particles& par
   return good;
 }
 
+// Rank 0, before HDF5 opens the temporary file: reserves `bytes` for it (posix_fallocate; where
+// the file system cannot, one block is written and flushed), so that a full disk is found here and
+// not by HDF5, whose file close after a failed write crashes the library at exit. Returns 0 or
+// errno. A check, not a guarantee: the disk may still fill while the file is written.
+int ReserveSpace(const std::string& temporary, double bytes) {
+  const int descriptor = open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (descriptor < 0) return errno;
+  int error = posix_fallocate(descriptor, 0, (off_t)bytes);
+  if (error == EOPNOTSUPP || error == EINVAL || error == ENODEV) {
+    static const char kBlock[4096] = {};
+    error = write(descriptor, kBlock, sizeof kBlock) == (ssize_t)sizeof kBlock ? 0 : errno;
+    if (!error && fsync(descriptor) != 0) error = errno;
+  }
+  if (close(descriptor) != 0 && !error) error = errno;
+  return error;
+}
+
 // Rank 0: flushes the finished temporary file to disk and renames it over the checkpoint.
 // Returns 0 or errno.
 int CommitFile(const std::string& temporary, const std::string& path) {
@@ -108,6 +125,23 @@ PetscErrorCode WriteCheckpoint(MPI_Comm comm, const std::string& dir,
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   const std::string path = CheckpointPath(dir);
   const std::string temporary = path + ".tmp";
+  // The file's size estimated from the particles (every field) and the state, with room for a
+  // structure's groups and HDF5's own metadata.
+  long long n_particles = (long long)particles.n_owned;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &n_particles, 1, MPI_LONG_LONG, MPI_SUM, comm));
+  std::size_t bytes_per_particle = 0;
+  const_cast<sph::Particles&>(particles).ForEachField(
+      [&](const char*, auto& field) { bytes_per_particle += sizeof(field[0]); });
+  const double estimate =
+      1.25 * ((double)n_particles * (double)bytes_per_particle +
+              8.0 * (double)(state.solver_state.size() + state.domain_state.size())) +
+      (1 << 20);
+  int reserve_error = 0;
+  if (rank == 0) reserve_error = ReserveSpace(temporary, estimate);
+  PetscCallMPI(MPI_Bcast(&reserve_error, 1, MPI_INT, 0, comm));
+  PetscCheck(!reserve_error, comm, PETSC_ERR_FILE_WRITE,
+             "cannot write checkpoint %s: %s (%.3g MB needed); the last checkpoint %s is kept",
+             temporary.c_str(), std::strerror(reserve_error), estimate / 1e6, path.c_str());
   bool good = false;
   {
     Hdf5QuietErrors quiet;
@@ -115,7 +149,9 @@ PetscErrorCode WriteCheckpoint(MPI_Comm comm, const std::string& dir,
   }
   int all_good = good ? 1 : 0;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &all_good, 1, MPI_INT, MPI_MIN, comm));
-  PetscCheck(all_good, comm, PETSC_ERR_FILE_WRITE, "cannot write checkpoint %s", temporary.c_str());
+  PetscCheck(all_good, comm, PETSC_ERR_FILE_WRITE,
+             "cannot write checkpoint %s; the last checkpoint %s is kept", temporary.c_str(),
+             path.c_str());
   // Every rank has closed the file (H5Fclose is collective) before rank 0 renames it.
   PetscCallMPI(MPI_Barrier(comm));
   int commit_error = 0;

@@ -193,7 +193,11 @@ TEST(Checkpoint, FailedWriteKeepsThePreviousCheckpoint) {
       WriteCheckpoint(PETSC_COMM_WORLD, dir, RandomParticles(1, 2), CheckpointState());
   ASSERT_EQ(PetscPopErrorHandler(), 0);
   EXPECT_EQ(code, PETSC_ERR_FILE_WRITE);
-  EXPECT_EQ(message, "cannot write checkpoint " + temporary);
+  EXPECT_EQ(message.rfind("cannot write checkpoint " + temporary + ": Is a directory", 0), 0u)
+      << message;
+  EXPECT_NE(message.find("the last checkpoint " + CheckpointPath(dir) + " is kept"),
+            std::string::npos)
+      << message;
   sph::Particles read;
   CheckpointState state;
   ASSERT_EQ(ReadCheckpoint(PETSC_COMM_WORLD, dir, &read, &state), 0);
