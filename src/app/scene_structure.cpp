@@ -22,9 +22,9 @@ PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "cpl_", "Fluid-structure coupling", nullptr);
   PetscCall(PetscOptionsEList("-structure",
-                              "The structure: the FEM shell glued to the fluid, or a rigid wall "
-                              "of the same geometry",
-                              nullptr, kStructureModelNames, 2, kStructureModelNames[model], &model,
+                              "The structure: the FEM shell glued to the fluid, a rigid wall of "
+                              "the same geometry, or the SPH shell",
+                              nullptr, kStructureModelNames, 3, kStructureModelNames[model], &model,
                               nullptr));
   PetscCall(PetscOptionsInt("-subcycle", "Largest number of shell steps per fluid step", nullptr,
                             options->subcycle, &options->subcycle, nullptr));
@@ -41,6 +41,9 @@ PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options) {
                               nullptr));
   PetscOptionsEnd();
   options->model = static_cast<StructureModel>(model);
+  PetscCheck(options->model != StructureModel::kSph, comm, PETSC_ERR_USER_INPUT,
+             "-cpl_structure sph: the SPH shell runs alone (-scene shell) in this version; its "
+             "normal-flux coupling to the fluid is not built yet (use fem or rigid)");
   options->wall_acceleration = static_cast<WallAcceleration>(wall_acceleration);
   PetscCheck(options->subcycle >= 1 && options->subcycle <= 1000, comm, PETSC_ERR_USER_INPUT,
              "-cpl_subcycle = %d is not allowed: must be in 1..1000", (int)options->subcycle);

@@ -18,10 +18,10 @@
 
 namespace undex {
 
-// -cpl_structure: the FEM shell glued to the fluid, or a rigid wall of the same geometry (the
-// interface particles never move: the cheapest structure).
-enum class StructureModel : int { kFem = 0, kRigid = 1 };
-inline constexpr const char* kStructureModelNames[] = {"fem", "rigid"};
+// -cpl_structure: the FEM shell glued to the fluid, a rigid wall of the same geometry (the
+// interface particles never move: the cheapest structure), or the SPH shell (full SPH).
+enum class StructureModel : int { kFem = 0, kRigid = 1, kSph = 2 };
+inline constexpr const char* kStructureModelNames[] = {"fem", "rigid", "sph"};
 
 enum class WallAcceleration { kAuto, kExtrapolated, kLagged };
 

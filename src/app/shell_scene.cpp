@@ -9,17 +9,41 @@
 #include <vector>
 
 #include "app/run_loop.hpp"
+#include "app/sph_shell_model.hpp"
 #include "core/stages.hpp"
 #include "fem/shell_output.hpp"
 #include "fem/shell_solver.hpp"
 #include "io/json.hpp"
+#include "sph_shell/shell_particle_output.hpp"
+#include "sph_shell/sph_shell_solver.hpp"
 
 namespace undex {
 
+namespace {
+
+// -cpl_structure in the shell scene: which solver runs the structure (fem or sph).
+PetscErrorCode ReadShellSolverChoice(MPI_Comm comm, bool* sph) {
+  static const char* const kNames[] = {"fem", "sph"};
+  PetscInt choice = 0;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "cpl_", "Structure model", nullptr);
+  PetscCall(PetscOptionsEList("-structure",
+                              "The shell solver: the FEM shell (-fem_*) or the SPH shell "
+                              "(-sph_shell_*), both reading the structure's -shell_* options",
+                              nullptr, kNames, 2, kNames[0], &choice, nullptr));
+  PetscOptionsEnd();
+  *sph = choice == 1;
+  PetscFunctionReturn(0);
+}
+
+}  // namespace
+
 PetscErrorCode ShellSceneOptionsHelp(MPI_Comm comm) {
   fem::ShellSettings settings;
+  sph_shell::ShellNumerics numerics;
   PetscFunctionBeginUser;
   PetscCall(fem::ReadShellSettings(comm, &settings));
+  PetscCall(ReadSphShellNumerics(comm, settings, &numerics));
   PetscFunctionReturn(0);
 }
 
@@ -141,13 +165,113 @@ PetscErrorCode ShellRun::Summarise(const std::string& dir, double end_time, io::
   PetscFunctionReturn(0);
 }
 
+// The SPH shell alone (-cpl_structure sph): explicit steps to each target.
+class SphShellRun : public SceneRun {
+ public:
+  explicit SphShellRun(MPI_Comm comm) : comm_(comm) {}
+
+  PetscErrorCode Setup(materials::MaterialLibrary* materials) {
+    PetscFunctionBeginUser;
+    PetscCall(fem::ReadShellStructure(comm_, &settings_, materials));
+    PetscCall(ReadSphShellNumerics(comm_, settings_, &numerics_));
+    sph_shell::ShellModel model;
+    PetscCall(BuildSphShellModel(comm_, settings_, &model));
+    PetscCall(solver_.Setup(comm_, model, numerics_));
+    PetscFunctionReturn(0);
+  }
+
+  double default_end_time() const override { return 5e-3; }
+  PetscErrorCode Start() override { return 0; }
+  PetscErrorCode Restore(sph::Particles particles, const io::CheckpointState& state) override {
+    (void)particles, (void)state;  // the solver's state is the group /sph_shell
+    return 0;
+  }
+  bool WriteCheckpointGroups(hid_t file) const override {
+    bool good = false;
+    return solver_.WriteCheckpoint(file, &good) == 0 && good;
+  }
+  PetscErrorCode ReadCheckpointGroups(hid_t file, const std::string& path) override {
+    return solver_.ReadCheckpoint(file, path);
+  }
+  void CheckpointState(io::CheckpointState* state) const override { (void)state; }
+  const sph::Particles& checkpoint_particles() const override { return no_particles_; }
+
+  void SetFieldGrids(io::FieldWriter* fields) override {
+    fields->SetCompanionGrid(
+        sph_shell::ShellParticlesFieldGrid(solver_, [this] { return solver_.time(); }));
+    fields->OmitParticles();
+  }
+  const sph::Particles* frame_particles() const override { return nullptr; }
+
+  double time() const override { return solver_.time(); }
+  long step_count() const override { return solver_.steps(); }
+  double last_dt() const override { return solver_.time_step(); }
+  const char* count_name() const override { return "shell particles"; }
+  long count() const override { return solver_.global_particles(); }
+
+  PetscErrorCode Step(double target, double end_time, long max_steps) override {
+    PetscFunctionBeginUser;
+    PetscCall(StageBegin(Stage::kStructure));
+    PetscCall(solver_.Run(target, max_steps, target >= end_time));
+    PetscCall(StageEnd(Stage::kStructure));
+    PetscFunctionReturn(0);
+  }
+
+  PetscErrorCode Summarise(const std::string& dir, double end_time, io::Json* summary) override {
+    PetscFunctionBeginUser;
+    (void)dir, (void)end_time;
+    double peak = 0.0;
+    for (const auto& displacement : solver_.monitor_displacements())
+      peak = std::max(peak, std::fabs(displacement[2]));
+    const auto& final_displacement = solver_.monitor_displacements().back();
+    io::Json structure = io::Json::Object();
+    structure.Set("model", "sph");
+    PetscCall(sph_shell::ShellParticlesFiguresJson(solver_, &structure));
+    structure
+        .Set("monitor_point",
+             io::Json::ArrayOf({settings_.monitor_point[0], settings_.monitor_point[1],
+                                settings_.monitor_point[2]}))
+        .Set("centre_deflection_peak", peak)
+        .Set("centre_deflection_final", final_displacement[2]);
+    summary
+        ->Set("budgets",
+              io::Json::Object().Set("structure", sph_shell::ShellParticlesEnergyJson(solver_)))
+        .Set("figures", io::Json::Object().Set("structure", structure));
+    double max_plastic_strain = 0.0, max_damage = 0.0;
+    PetscCall(solver_.MaxPlasticStrainAndDamage(&max_plastic_strain, &max_damage));
+    PetscCall(PetscPrintf(comm_,
+                          "SPH shell: %ld steps to t = %g s, centre deflection peak %g m, final "
+                          "%g m, max plastic strain %g\n",
+                          solver_.steps(), solver_.time(), peak, final_displacement[2],
+                          max_plastic_strain));
+    PetscFunctionReturn(0);
+  }
+
+ private:
+  MPI_Comm comm_;
+  fem::ShellSettings settings_;
+  sph_shell::ShellNumerics numerics_;
+  sph_shell::SphShellSolver solver_;
+  sph::Particles no_particles_;
+};
+
 }  // namespace
 
 PetscErrorCode RunShellScene(MPI_Comm comm, const RunContext& context,
                              materials::MaterialLibrary& materials) {
   const double wall_start = MPI_Wtime();  // (the whole scene, as the fluid scenes' wall_time_s)
-  ShellRun run(comm);
+  bool sph = false;
   PetscFunctionBeginUser;
+  PetscCall(ReadShellSolverChoice(comm, &sph));
+  if (sph) {
+    SphShellRun run(comm);
+    PetscCall(StageBegin(Stage::kSetup));
+    PetscCall(run.Setup(&materials));
+    PetscCall(StageEnd(Stage::kSetup));
+    PetscCall(RunScene(comm, "shell", context, &run, wall_start));
+    PetscFunctionReturn(0);
+  }
+  ShellRun run(comm);
   PetscCall(StageBegin(Stage::kSetup));
   PetscCall(run.Setup(context, &materials));
   PetscCall(StageEnd(Stage::kSetup));

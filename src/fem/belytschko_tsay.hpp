@@ -1,6 +1,7 @@
 // The Belytschko–Tsay 4-node shell element (Belytschko, Lin & Tsay 1984, CMAME 42): co-rotational
 // frame, one-point in-plane quadrature, through-thickness Gauss points, hourglass control.
 #pragma once
+#include "core/gauss_legendre.hpp"
 #include "materials/solid_model.hpp"
 
 namespace undex::fem {
@@ -10,8 +11,8 @@ constexpr int kHourglassModes = 5;
 
 enum class HourglassForm { kViscous, kStiffness };
 
-// Gauss–Legendre points on [-1, 1] (n >= 1): abscissae ascending and weights (summing to 2).
-void GaussLegendre(int n_points, double* abscissae, double* weights);
+// (Gauss–Legendre points through the thickness: GaussLegendre, core/gauss_legendre.hpp.)
+using undex::GaussLegendre;
 
 struct ShellElementParameters {
   double thickness = 0.0;                       // t [m]

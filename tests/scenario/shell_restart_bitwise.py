@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""The shell scene: a run killed (SIGKILL) right after a checkpoint and restarted with -restart ends
-exactly as a run never interrupted -- every frame of fields.h5, the final /shell checkpoint state
-and the summary figures bit for bit -- on 1 and on 2 ranks. The plate erodes (36 cells by the end)
-so the eroded flags, records and energies cross the restart too."""
+"""The shell scene, with either shell solver: a run killed (SIGKILL) right after a checkpoint and
+restarted with -restart ends exactly as a run never interrupted -- every frame of fields.h5, the
+final checkpoint state (/shell or /sph_shell) and the summary figures bit for bit -- on 1 and on 2
+ranks. The FEM plate erodes (36 cells by the end) so the eroded flags, records and energies cross
+the restart too; the SPH plate yields, so its stress points' histories do."""
 import json
 import os
 import shutil
@@ -32,21 +33,22 @@ def read_h5(path):
 
 
 failures = 0
-for n_ranks in (1, 2):
-    base = f"shell_restart_np{n_ranks}"
+for model, n_ranks in (("fem", 1), ("fem", 2), ("sph", 1), ("sph", 2)):
+    base = f"shell_restart_{model}_np{n_ranks}"
+    options = scene + ["-cpl_structure", model]
     whole, killed = base + "_whole", base + "_killed"
     for directory in (whole, killed):
         shutil.rmtree(directory, ignore_errors=True)
-    run_undex(args, n_ranks, scene + ["-output_dir", whole])
-    crash = run_undex(args, n_ranks, scene + ["-output_dir", killed,
+    run_undex(args, n_ranks, options + ["-output_dir", whole])
+    crash = run_undex(args, n_ranks, options + ["-output_dir", killed,
                                               "-undex_kill_after_checkpoint", "2"],
                       expect_success=False)
     if crash.returncode == 0:
-        print(f"np={n_ranks}: the run meant to be killed exited normally")
+        print(f"{model} np={n_ranks}: the run meant to be killed exited normally")
         sys.exit(1)
     with h5py.File(os.path.join(killed, "checkpoint.h5"), "r") as checkpoint:
         crash_time = float(checkpoint.attrs["time"])
-    run_undex(args, n_ranks, scene + ["-output_dir", killed, "-restart", killed])
+    run_undex(args, n_ranks, options + ["-output_dir", killed, "-restart", killed])
     different = []
     for name in ("fields.h5", "checkpoint.h5"):
         reference = read_h5(os.path.join(whole, name))
@@ -62,9 +64,12 @@ for n_ranks in (1, 2):
     for section in ("budgets", "figures"):
         if summaries[0][section]["structure"] != summaries[1][section]["structure"]:
             different.append(f"summary.json:{section}.structure")
-    eroded = summaries[0]["figures"]["structure"]["eroded_cells"]
-    print(f"np={n_ranks}: killed after the checkpoint at t = {crash_time:.6g}; "
-          f"{summaries[0]['steps']} steps, {eroded} eroded; differing: {different or 'none'}")
-    if different or eroded == 0:
+    figures = summaries[0]["figures"]["structure"]
+    # What must cross the restart: eroded cells (FEM), plastic strain (SPH).
+    crossing = figures["eroded_cells"] if model == "fem" else figures["max_plastic_strain"]
+    print(f"{model} np={n_ranks}: killed after the checkpoint at t = {crash_time:.6g}; "
+          f"{summaries[0]['steps']} steps, {'eroded' if model == 'fem' else 'plastic strain'} "
+          f"{crossing}; differing: {different or 'none'}")
+    if different or not crossing > 0:
         failures += 1
 sys.exit(1 if failures else 0)

@@ -1,0 +1,203 @@
+// The SPH shell solver (docs/theory/sph_shell.md): mid-surface particles with thickness, a
+// director and stress points through the thickness; Reissner–Mindlin kinematics on total
+// Lagrangian corrected kernel gradients, control of the zero-energy modes, the shell materials of
+// src/materials, explicit leapfrog, MPI by a fixed partition of the reference configuration with
+// a ghost exchange on a PetscSF.
+#pragma once
+#include <hdf5.h>
+#include <petscsf.h>
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "materials/solid_model.hpp"
+#include "sph_shell/shell_kernels.hpp"
+
+namespace undex::sph_shell {
+
+// A part of the shell: its thickness and material.
+struct ShellPart {
+  std::string name;
+  double thickness = 0.01;
+  materials::SolidMaterialParameters material;
+};
+
+// What the shell is: every particle of the whole shell (each rank passes the same model), in the
+// reference configuration, with its boundary conditions and loads. Built by the application from
+// the structure's options (the built-in plate or a Gmsh mesh, its parts and sets).
+struct ShellModel {
+  std::vector<ShellPart> parts;
+  std::vector<double> position;  // X, 3 per particle [m]
+  std::vector<double> normal;    // n0, unit, 3 per particle
+  std::vector<double> tangent;   // e1, unit, normal to n0, 3 per particle
+  std::vector<double> area;      // A, the particle's share of the mid-surface [m^2]
+  // The particle spacing [m] (the square root of the mean area of the cells around a vertex;
+  // empty: sqrt(A)), which sets the smoothing length.
+  std::vector<double> spacing;
+  std::vector<int> part;                    // part index per particle
+  std::vector<unsigned char> fixed;         // bit d (0..5: ux, uy, uz, rx, ry, rz) fixed
+  std::vector<double> velocity;             // initial velocity, 3 per particle [m/s]
+  std::vector<char> prescribed;             // 1: ux, uy, uz driven at prescribed_velocity
+  std::vector<double> prescribed_velocity;  // 3 per particle [m/s]
+  std::vector<double> point_force;          // 3 per particle [N]
+  std::vector<double> point_moment;         // 3 per particle [N m], a global-axis moment
+  double area_load[3] = {0.0, 0.0, 0.0};    // [Pa] on every particle's area
+  // Pressure [Pa] along the director at a particle of reference position X at time t (null:
+  // none).
+  std::function<double(const double* X, double t)> pressure;
+  double damping = 0.0;                       // mass-proportional [1/s]
+  double monitor_point[3] = {0.0, 0.0, 0.0};  // the nearest particle's displacement is recorded
+  long n_particles() const { return static_cast<long>(area.size()); }
+};
+
+// The solver's own numerics (-sph_shell_*).
+struct ShellNumerics {
+  int n_thickness_points = 5;  // Gauss points through the thickness (-shell_nip)
+  double shear_correction = 5.0 / 6.0;
+  double smoothing_factor = 1.3;  // h = factor * sqrt(A) (-sph_shell_h_factor)
+  double mode_control = 0.1;      // in-plane zero-energy-mode stiffness (-sph_shell_mode_control)
+  // out-of-plane and director zero-energy-mode stiffness (-sph_shell_bending_mode_control)
+  double bending_mode_control = 1.0;
+  double shear_alpha = 0.1;  // shear stabilisation t^2/(t^2 + alpha A) (-sph_shell_shear_alpha)
+  double dt_safety = 0.7;    // fraction of min nearest-neighbour distance / c
+  double fixed_dt = 0.0;     // -sph_shell_dt (0: the stable step)
+};
+
+// The energy budget [J] (global sums): kinetic + internal + mode_control - external_work
+// + damped = initial_kinetic.
+struct ShellEnergies {
+  double kinetic = 0.0;
+  double internal = 0.0;
+  double mode_control = 0.0;
+  double external_work = 0.0;
+  double damped = 0.0;
+  double initial_kinetic = 0.0;
+};
+
+class SphShellSolver {
+ public:
+  SphShellSolver() = default;
+  ~SphShellSolver();
+  SphShellSolver(const SphShellSolver&) = delete;
+  SphShellSolver& operator=(const SphShellSolver&) = delete;
+
+  // Partitions the particles (recursive bisection of the reference positions), builds the
+  // reference neighbour lists, the corrected gradients, the ghost exchange, the masses and the
+  // stable step. Collective; errors name the cause (too few neighbours for a gradient, ...).
+  PetscErrorCode Setup(MPI_Comm comm, const ShellModel& model, const ShellNumerics& numerics);
+  // Steps to `target` (at most max_steps steps if >= 0); with land_exactly the last step is
+  // shortened to end on target. Collective.
+  PetscErrorCode Run(double target, long max_steps, bool land_exactly);
+  // One step of length dt (kick, drift, stresses, forces). Collective.
+  PetscErrorCode Step(double dt);
+
+  MPI_Comm comm() const { return comm_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  double time_step() const { return dt_; }
+  double stable_dt() const { return stable_dt_; }
+  long global_particles() const { return global_particles_; }
+  long owned_particles() const { return static_cast<long>(n_owned_); }
+  double total_mass() const { return total_mass_; }
+  const ShellEnergies& energies() const { return energies_; }
+  const std::vector<double>& monitor_times() const { return monitor_times_; }
+  const std::vector<std::array<double, 3>>& monitor_displacements() const {
+    return monitor_displacements_;
+  }
+  // Largest equivalent plastic strain and damage over every stress point (global). Collective.
+  PetscErrorCode MaxPlasticStrainAndDamage(double* plastic_strain, double* damage) const;
+  // The translational momentum sum m v (v^(n+1/2) after a step), global. Collective.
+  PetscErrorCode Momentum(std::array<double, 3>* momentum) const;
+  // Replaces the moments [N m] on the owned particles (3 each, global axes; work counted in the
+  // external work). Not collective.
+  void SetOwnedPointMoments(const std::vector<double>& moments) { point_moment_ = moments; }
+  // Global index of each owned particle (the model's order).
+  const std::vector<long>& owned_global() const { return global_index_; }
+  // Current position of owned particle i.
+  Vector3 position(long i) const { return Eigen::Map<const Vector3>(&position_[3 * i]); }
+  Vector3 reference_position(long i) const { return Eigen::Map<const Vector3>(&reference_[3 * i]); }
+
+  // Fields of the owned particles for output: position, displacement, velocity, director (3
+  // each), plastic strain and damage (largest over the particle's points), the membrane and
+  // bending resultants in the co-rotational frame (N_xx, N_yy, N_xy, M_xx, M_yy, M_xy). Not
+  // collective.
+  void OutputFields(std::vector<double>* position, std::vector<double>* displacement,
+                    std::vector<double>* velocity, std::vector<double>* director,
+                    std::vector<double>* plastic_strain, std::vector<double>* damage,
+                    std::vector<double>* resultants) const;
+
+  // Checkpoint: every piece of state the next step reads as group /sph_shell of the open
+  // parallel HDF5 file; *ok false where an HDF5 call failed on this rank. Collective.
+  PetscErrorCode WriteCheckpoint(hid_t file, bool* ok) const;
+  // Restores it after Setup with the same model and rank count, bit for bit. Errors name `path`.
+  // Collective.
+  PetscErrorCode ReadCheckpoint(hid_t file, const std::string& path);
+
+ private:
+  PetscErrorCode Partition(const ShellModel& model);
+  PetscErrorCode BuildNeighbours(const ShellModel& model);
+  PetscErrorCode BuildGhostExchange();
+  PetscErrorCode ExchangeGhosts(std::vector<double>* data, int block) const;
+  // The ghosts' positions, directors and their last increments from their owners.
+  PetscErrorCode ExchangeKinematics();
+  PetscErrorCode UpdateStresses(double dt);
+  PetscErrorCode ComputeForces(double time);
+  // The accelerations of owned particle i at the current forces (damping on the lagged
+  // velocity), and the velocity conditions (fixed, prescribed dofs; no drilling spin).
+  void Acceleration(std::size_t i, Vector3* acceleration, Vector3* angular_acceleration) const;
+  void ApplyVelocityConditions(std::size_t i, Eigen::Ref<Vector3> velocity,
+                               Eigen::Ref<Vector3> spin) const;
+  // Local kinetic energy (translation and rotation) at the end of a step of length dt.
+  double KineticEnergyAtStepEnd(double dt) const;
+  void RecordMonitor();
+
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  ShellNumerics numerics_;
+  std::vector<ShellPart> parts_;
+  std::function<double(const double*, double)> pressure_;
+  double area_load_[3] = {0.0, 0.0, 0.0};
+  double damping_ = 0.0;
+  PetscSF ghost_sf_ = nullptr;
+  MPI_Datatype block_types_[64] = {};
+
+  // Local particles: owned [0, n_owned), then ghosts [n_owned, n_local), each in global order.
+  std::size_t n_owned_ = 0, n_local_ = 0;
+  long global_particles_ = 0;
+  std::vector<int> owner_;          // per global particle: its rank
+  std::vector<long> global_index_;  // per local particle
+  std::vector<int> part_;           // per local particle
+  std::vector<double> reference_, normal0_, tangent1_, tangent2_, area_, thickness_;  // local
+  // Owned particles' constants.
+  std::vector<double> mass_, inertia_;
+  std::vector<unsigned char> fixed_;
+  std::vector<char> prescribed_;
+  std::vector<double> prescribed_velocity_, point_force_, point_moment_;
+  // Neighbour lists of the owned particles (CSR): local index, g_IJ, g_JI, X_IJ, mode weights.
+  std::vector<std::size_t> neighbour_offsets_;
+  std::vector<std::size_t> neighbours_;
+  std::vector<Vector3> g_ij_, g_ji_, offsets_;
+  std::vector<double> mode_weight_;  // c_IJ without the material stiffness: A_I A_J W / |X|^2
+  // State: position, velocity (v^(n+1/2)), director, angular velocity (local: ghosts updated by
+  // the exchange), position and director increments of the last step.
+  std::vector<double> position_, velocity_, director_, spin_;
+  std::vector<double> position_increment_, director_increment_;
+  // Stress points of the owned particles, and the resultants N, M and gradients Fx, Fn of every
+  // local particle (9 each, column-major), exchanged to the ghosts.
+  std::vector<materials::SolidPointState> points_;
+  std::vector<double> resultants_;  // per local particle: N (9), M (9), F (9), G (9)
+  std::vector<double> abscissae_, weights_;
+  // Forces of the owned particles at the current configuration (internal, mode control,
+  // external; 6 each: force, director force), and the previous step's for the energy.
+  std::vector<double> internal_force_, mode_force_, external_force_;
+  double time_ = 0.0, dt_ = 0.0, stable_dt_ = 0.0, last_dt_ = 0.0, total_mass_ = 0.0;
+  long steps_ = 0;
+  ShellEnergies energies_;
+  int monitor_rank_ = -1;
+  long monitor_local_ = -1;
+  std::vector<double> monitor_times_;
+  std::vector<std::array<double, 3>> monitor_displacements_;
+};
+
+}  // namespace undex::sph_shell
