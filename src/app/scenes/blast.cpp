@@ -71,9 +71,11 @@ PetscErrorCode CreateBlast(MPI_Comm comm, const materials::MaterialLibrary& mate
     position(k, x);
     if (x[0] * x[0] + x[1] * x[1] + x[2] * x[2] < deposit_radius * deposit_radius) ++n_deposit;
   }
-  PetscCheck(n_deposit > 0, comm, PETSC_ERR_USER_INPUT,
-             "-blast_radius = %g is not allowed: no particle lies within %g dx of the centre",
-             radius, radius);
+  PetscCheck(
+      n_deposit > 0, comm, PETSC_ERR_USER_INPUT,
+      "-blast_radius = %g is not allowed with -blast_box = %g and -blast_n = %d: no particle "
+      "lies within %g dx of the centre",
+      radius, box, (int)n, radius);
   const double deposit_energy = energy / (n_deposit * mass);
   RankShare share;
   PetscCall(GetRankShare(comm, &share));

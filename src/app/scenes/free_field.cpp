@@ -360,6 +360,10 @@ PetscErrorCode CreateFreeField(MPI_Comm comm, const materials::MaterialLibrary& 
                                 : 0.5 * (lower[axis] + upper[axis]);
     }
     charge.center[2] = upper[2] - under_plate->standoff - charge.HalfExtent(2);
+    PetscCheck(charge.center[2] - charge.HalfExtent(2) >= lower[2], comm, PETSC_ERR_USER_INPUT,
+               "-charge_standoff = %g is not allowed: the charge (radius %g m) would reach below "
+               "-water_box's lower z side %g",
+               under_plate->standoff, charge.radius, lower[2]);
   }
   const double slack = 1e-9 * spacing;
   for (int axis = 0; axis < dim; ++axis) {

@@ -19,6 +19,9 @@
 namespace undex::scenes {
 namespace {
 
+// The smallest particle spacing the scene accepts: below it the placed plate degenerates.
+constexpr double kSmallestSpacing = 1e-9;
+
 const char* const kWaveShapeNames[] = {"exponential", "step"};
 enum class WaveShape { kExponential, kStep };
 
@@ -97,8 +100,10 @@ PetscErrorCode CreatePlateWave(MPI_Comm comm, const materials::MaterialLibrary& 
              PETSC_ERR_USER_INPUT, "-wave_standoff = %g is not allowed: must be >= 0 (m)",
              standoff);
   if (!standoff_set) standoff = 4.0 * spacing;
-  PetscCheck(std::isfinite(spacing) && spacing > 0.0, comm, PETSC_ERR_USER_INPUT,
-             "-sph_dx = %g is not allowed: must be > 0 (m)", spacing);
+  PetscCheck(std::isfinite(spacing) && spacing >= kSmallestSpacing, comm, PETSC_ERR_USER_INPUT,
+             "-sph_dx = %g is not allowed: must be finite and >= %g m (by default c theta / 20, "
+             "from -wave_decay_time = %g)",
+             spacing, kSmallestSpacing, decay_time);
   // The step: rest water from the plate down to the front (whole layers of -sph_dx), the shocked
   // state 1 below it; the shock reaches the plate at n dx / U_s, the exact reflected state 2 is
   // at rest against a rigid wall.
@@ -145,8 +150,9 @@ PetscErrorCode CreatePlateWave(MPI_Comm comm, const materials::MaterialLibrary& 
       std::isfinite(length) && length > 0.0 && length / spacing <= 1e6, comm, PETSC_ERR_USER_INPUT,
       "-wave_column_length = %g is not allowed: must be > 0 and at most 1e6 -sph_dx", length);
   PetscCheck(standoff < length, comm, PETSC_ERR_USER_INPUT,
-             "-wave_standoff = %g is not allowed: must be below the column length %g", standoff,
-             length);
+             "-wave_standoff = %g is not allowed: must be below the column length %g "
+             "(-wave_column_length)",
+             standoff, length);
 
   const double width = across * spacing;
   const auto n_z = static_cast<std::int64_t>(std::lround(length / spacing));
