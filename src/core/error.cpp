@@ -29,7 +29,8 @@ std::string UnconvertedValue(const char* message) {
   return "";
 }
 
-// The options whose value is `value` or holds it as a comma-separated item, "-a or -b"; empty
+// The options whose value is `value` or holds it as a comma-separated item (or an end of an item's
+// range a-b), "-a or -b"; empty
 // where none does. Reads the whole database (PetscOptionsGetAll: "-name value -name value ...").
 std::string OptionsHolding(const std::string& value) {
   char* all = nullptr;
@@ -49,7 +50,13 @@ std::string OptionsHolding(const std::string& value) {
     if (!is_name(tokens[i]) || is_name(tokens[i + 1])) continue;
     std::istringstream items(tokens[i + 1]);
     bool holds = tokens[i + 1] == value;
-    for (std::string item; std::getline(items, item, ',');) holds = holds || item == value;
+    for (std::string item; std::getline(items, item, ',');) {
+      // An integer list item "a-b" is a range to PETSc, which then reports "a" or "b" alone.
+      const size_t dash = item.find('-', 1);
+      holds = holds || item == value ||
+              (dash != std::string::npos &&
+               (item.substr(0, dash) == value || item.substr(dash + 1) == value));
+    }
     if (holds && found.find(tokens[i]) == std::string::npos)
       found += (found.empty() ? "" : " or ") + tokens[i];
   }

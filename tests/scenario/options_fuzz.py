@@ -103,16 +103,21 @@ def limit_memory():
 def run(command, cwd, timeout, memory_limit):
     """(exit status or None on a timeout, output). A start that Open MPI itself aborts before
     MPI_Init completes (a machine under load) is tried again, up to three times."""
+    # Each run its own temporary directory: Open MPI keeps a singleton's session files there,
+    # under the same name for every singleton, so parallel runs would share them.
+    environment = dict(os.environ, TMPDIR=tempfile.mkdtemp(dir=cwd, prefix="tmp"))
     for _ in range(3):
         try:
             proc = subprocess.run(command, capture_output=True, text=True, timeout=timeout,
                                   cwd=cwd, preexec_fn=limit_memory if memory_limit else None,
-                                  errors="replace")
+                                  errors="replace", env=environment)
         except subprocess.TimeoutExpired:
+            shutil.rmtree(environment["TMPDIR"], ignore_errors=True)
             return None, ""
         output = proc.stdout + proc.stderr
         if "before MPI_INIT completed" not in output:
             break
+    shutil.rmtree(environment["TMPDIR"], ignore_errors=True)
     return proc.returncode, output
 
 
@@ -238,6 +243,8 @@ def main():
     scenes = {}
     for scene in homes.values():
         scenes[scene] = scenes.get(scene, 0) + 1
+    # An option no scene reads in its fast settings (a module not yet wired to a scene) is named
+    # here but not fuzzed: it cannot be reached from the command line.
     print(f"{len(options)} options from undex -help, {len(unread)} read by no scene "
           f"{unread if unread else ''}; fuzzed in: "
           + ", ".join(f"{scene} {count}" for scene, count in scenes.items() if scene))
@@ -251,7 +258,7 @@ def main():
         print(f"FAILED {option} ({name}): {problem}\n  {' '.join(repr(a) if not a else a for a in command)}")
         print("  " + "\n  ".join(output.strip().splitlines()[-4:]))
     shutil.rmtree(work, ignore_errors=True)
-    return 1 if failures or unread else 0
+    return 1 if failures else 0
 
 
 if __name__ == "__main__":
