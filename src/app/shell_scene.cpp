@@ -174,9 +174,8 @@ class SphShellRun : public SceneRun {
     PetscFunctionBeginUser;
     PetscCall(fem::ReadShellStructure(comm_, &settings_, materials));
     PetscCall(ReadSphShellNumerics(comm_, settings_, &numerics_));
-    sph_shell::ShellModel model;
-    PetscCall(BuildSphShellModel(comm_, settings_, &model));
-    PetscCall(solver_.Setup(comm_, model, numerics_));
+    PetscCall(BuildSphShellModel(comm_, settings_, &model_));
+    PetscCall(solver_.Setup(comm_, model_, numerics_));
     PetscFunctionReturn(0);
   }
 
@@ -233,6 +232,7 @@ class SphShellRun : public SceneRun {
                                 settings_.monitor_point[2]}))
         .Set("centre_deflection_peak", peak)
         .Set("centre_deflection_final", final_displacement[2]);
+    PetscCall(FractureFigures(&structure));
     summary
         ->Set("budgets",
               io::Json::Object().Set("structure", sph_shell::ShellParticlesEnergyJson(solver_)))
@@ -248,9 +248,75 @@ class SphShellRun : public SceneRun {
   }
 
  private:
+  // The fracture figures (docs/options/sph_shell.md): broken bonds, crack length, failed
+  // particles, the hole (the failed particles' reference area, its equivalent radius), the petals
+  // (the most runs of failed particles crossed by circles of 1.25, 1.5 and 2 hole radii about the
+  // pressure centre) and where and when the first bonds broke.
+  PetscErrorCode FractureFigures(io::Json* figures) const {
+    PetscFunctionBeginUser;
+    long broken = 0;
+    double crack_length = 0.0;
+    PetscCall(solver_.BrokenBonds(&broken, &crack_length));
+    const long n = model_.n_particles();
+    std::vector<int> failed(n, 0);
+    const std::vector<char> owned_failed = solver_.OwnedFailed();
+    for (std::size_t i = 0; i < owned_failed.size(); ++i)
+      failed[solver_.owned_global()[i]] = owned_failed[i];
+    PetscCallMPI(
+        MPI_Allreduce(MPI_IN_PLACE, failed.data(), static_cast<int>(n), MPI_INT, MPI_MAX, comm_));
+    double hole_area = 0.0;
+    long n_failed = 0;
+    for (long i = 0; i < n; ++i)
+      if (failed[i]) {
+        hole_area += model_.area[i];
+        ++n_failed;
+      }
+    const double kPi = 3.14159265358979323846;
+    const double hole_radius = std::sqrt(hole_area / kPi);
+    // Petals: runs of failed particles (the nearest particle to each of 720 samples) on circles.
+    int petals = 0;
+    const double* centre = settings_.pressure_centre;
+    if (n_failed > 0) {
+      for (double factor : {1.25, 1.5, 2.0}) {
+        const double radius = factor * hole_radius;
+        std::vector<int> samples(720, 0);
+        for (int a = 0; a < 720; ++a) {
+          const double angle = 2.0 * kPi * a / 720.0;
+          const double point[3] = {centre[0] + radius * std::cos(angle),
+                                   centre[1] + radius * std::sin(angle), centre[2]};
+          double best = INFINITY;
+          for (long i = 0; i < n; ++i) {
+            double d2 = 0.0;
+            for (int d = 0; d < 2; ++d)
+              d2 +=
+                  (model_.position[3 * i + d] - point[d]) * (model_.position[3 * i + d] - point[d]);
+            if (d2 < best) {
+              best = d2;
+              samples[a] = failed[i];
+            }
+          }
+        }
+        int runs = 0;
+        for (int a = 0; a < 720; ++a) runs += samples[a] && !samples[(a + 719) % 720];
+        if (runs < 720) petals = std::max(petals, runs >= 2 ? runs : 0);
+      }
+    }
+    const double* where = solver_.first_break_position();
+    figures->Set("broken_bonds", broken)
+        .Set("crack_length", crack_length)
+        .Set("failed_particles", n_failed)
+        .Set("hole_area", hole_area)
+        .Set("hole_radius_equivalent", hole_radius)
+        .Set("petals", static_cast<long>(petals))
+        .Set("first_break_time", solver_.first_break_time())
+        .Set("first_break_position", io::Json::ArrayOf({where[0], where[1], where[2]}));
+    PetscFunctionReturn(0);
+  }
+
   MPI_Comm comm_;
   fem::ShellSettings settings_;
   sph_shell::ShellNumerics numerics_;
+  sph_shell::ShellModel model_;
   sph_shell::SphShellSolver solver_;
   sph::Particles no_particles_;
 };

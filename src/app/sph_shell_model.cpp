@@ -244,8 +244,20 @@ PetscErrorCode BuildSphShellModel(MPI_Comm comm, const fem::ShellSettings& setti
     model->monitor_point[d] = settings.monitor_point[d];
   }
   model->damping = settings.damping;
-  if (settings.pressure != 0.0) {
-    const fem::ShellSettings copy = settings;
+  PetscCheck(settings.pressure_impedance == 0.0, comm, PETSC_ERR_USER_INPUT,
+             "-shell_pressure_impedance = %g is not allowed with -cpl_structure sph: the SPH "
+             "shell has no radiation term yet (use the FEM shell or 0)",
+             settings.pressure_impedance);
+  const fem::ShellSettings copy = settings;
+  if (settings.pressure_profile == fem::PressureProfile::kCharge) {
+    // The charge's load law at each particle's distance from the charge (its own history).
+    model->pressure = [copy](const double* X, double time) {
+      double distance_squared = 0.0;
+      for (int d = 0; d < 3; ++d)
+        distance_squared += (X[d] - copy.charge.centre[d]) * (X[d] - copy.charge.centre[d]);
+      return fem::ChargePressure(copy.charge, std::sqrt(distance_squared), time);
+    };
+  } else if (settings.pressure != 0.0) {
     model->pressure = [copy](const double* X, double time) {
       return fem::PressureAt(copy, time) * fem::PressureProfileFactor(copy, X);
     };
@@ -281,7 +293,16 @@ PetscErrorCode ReadSphShellNumerics(MPI_Comm comm, const fem::ShellSettings& set
                              nullptr, numerics->dt_safety, &numerics->dt_safety, nullptr));
   PetscCall(PetscOptionsReal("-dt", "Fixed time step [s] (0: the stable step)", nullptr,
                              numerics->fixed_dt, &numerics->fixed_dt, nullptr));
+  PetscCall(PetscOptionsReal("-failure_fraction",
+                             "A particle fails (its bonds break) when the damage is 1 at this "
+                             "fraction of its stress points (0: never)",
+                             nullptr, numerics->failure_fraction, &numerics->failure_fraction,
+                             nullptr));
   PetscOptionsEnd();
+  PetscCheck(numerics->failure_fraction >= 0.0 && numerics->failure_fraction <= 1.0, comm,
+             PETSC_ERR_USER_INPUT,
+             "-sph_shell_failure_fraction = %g is not allowed: must be in [0, 1]",
+             numerics->failure_fraction);
   PetscCheck(numerics->smoothing_factor >= 1.0 && numerics->smoothing_factor <= 3.0, comm,
              PETSC_ERR_USER_INPUT, "-sph_shell_h_factor = %g is not allowed: must be in [1, 3]",
              numerics->smoothing_factor);

@@ -2,6 +2,7 @@
 // contiguous rows.
 #include "sph_shell/shell_particle_output.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <vector>
 
@@ -21,9 +22,9 @@ PetscErrorCode WriteShellParticlesGroup(hid_t file, const std::string& group_pat
                                         const SphShellSolver& solver, double time, bool* ok) {
   PetscFunctionBeginUser;
   MPI_Comm comm = solver.comm();
-  std::vector<double> vectors[4], plastic_strain, damage, resultants;
+  std::vector<double> vectors[4], plastic_strain, damage, resultants, broken_bonds;
   solver.OutputFields(&vectors[0], &vectors[1], &vectors[2], &vectors[3], &plastic_strain, &damage,
-                      &resultants);
+                      &resultants, &broken_bonds);
   const long local = static_cast<long>(plastic_strain.size());
   long offset = 0;
   PetscCallMPI(MPI_Exscan(&local, &offset, 1, MPI_LONG, MPI_SUM, comm));
@@ -36,6 +37,12 @@ PetscErrorCode WriteShellParticlesGroup(hid_t file, const std::string& group_pat
   H5Pset_create_intermediate_group(links.get(), 1);
   io::Hdf5Id group(H5Gcreate2(file, group_path.c_str(), links.get(), H5P_DEFAULT, H5P_DEFAULT));
   bool good = group.valid();
+  // One vertex cell per particle: the XDMF Polyvertex connectivity (without it ParaView reads the
+  // points but renders nothing).
+  std::vector<std::int64_t> vertex(local);
+  for (long k = 0; k < local; ++k) vertex[k] = offset + k;
+  good = good && io::WriteRows(group.get(), "vertex", H5T_NATIVE_INT64, vertex.data(), rows, 0,
+                               start, global_rows) >= 0;
   for (int v = 0; v < 4; ++v)
     good = good && io::WriteRows(group.get(), kVectorNames[v], H5T_NATIVE_DOUBLE, vectors[v].data(),
                                  rows, 3, start, global_rows) >= 0;
@@ -43,6 +50,8 @@ PetscErrorCode WriteShellParticlesGroup(hid_t file, const std::string& group_pat
                                plastic_strain.data(), rows, 0, start, global_rows) >= 0;
   good = good && io::WriteRows(group.get(), "damage", H5T_NATIVE_DOUBLE, damage.data(), rows, 0,
                                start, global_rows) >= 0;
+  good = good && io::WriteRows(group.get(), "broken_bonds", H5T_NATIVE_DOUBLE, broken_bonds.data(),
+                               rows, 0, start, global_rows) >= 0;
   std::vector<double> component(local);
   for (int c = 0; c < 6; ++c) {
     for (long i = 0; i < local; ++i) component[i] = resultants[6 * i + c];
@@ -67,11 +76,13 @@ std::string ShellParticlesXdmfGrid(const std::string& name, const std::string& h
     text += line;
   }
   std::snprintf(line, sizeof(line),
-                "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%ld\"/>\n"
+                "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%ld\" "
+                "NodesPerElement=\"1\">\n<DataItem Dimensions=\"%ld\" NumberType=\"Int\" "
+                "Precision=\"8\" Format=\"HDF\">%svertex</DataItem>\n</Topology>\n"
                 "<Geometry GeometryType=\"XYZ\">\n<DataItem Dimensions=\"%ld 3\" "
                 "NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%scoordinates</DataItem>\n"
                 "</Geometry>\n",
-                n_particles, n_particles, path.c_str());
+                n_particles, n_particles, path.c_str(), n_particles, path.c_str());
   text += line;
   for (int v = 1; v < 4; ++v) {
     std::snprintf(line, sizeof(line),
@@ -82,8 +93,8 @@ std::string ShellParticlesXdmfGrid(const std::string& name, const std::string& h
     text += line;
   }
   for (const char* field :
-       {"plastic_strain", "damage", kResultantNames[0], kResultantNames[1], kResultantNames[2],
-        kResultantNames[3], kResultantNames[4], kResultantNames[5]}) {
+       {"plastic_strain", "damage", "broken_bonds", kResultantNames[0], kResultantNames[1],
+        kResultantNames[2], kResultantNames[3], kResultantNames[4], kResultantNames[5]}) {
     std::snprintf(line, sizeof(line),
                   "<Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n"
                   "<DataItem Dimensions=\"%ld\" NumberType=\"Float\" Precision=\"8\" "

@@ -17,8 +17,9 @@ static_assert(std::is_trivially_copyable<materials::SolidPointState>::value &&
                   sizeof(materials::SolidPointState) == kPointDoubles * sizeof(double),
               "SolidPointState must be plain doubles to be checkpointed as rows");
 // Per particle: position, velocity, director, spin, their two increments (3 each), the forces
-// (internal, mode control, external: 6 each), the resultants and gradients (36).
-constexpr int kStateDoubles = 18 + 18 + 36;
+// (internal, mode control, external: 6 each), the resultants, gradients and failed flag (37).
+constexpr int kResultantDoubles = 37;
+constexpr int kStateDoubles = 18 + 18 + kResultantDoubles;
 
 }  // namespace
 
@@ -51,7 +52,8 @@ PetscErrorCode SphShellSolver::WriteCheckpoint(hid_t file, bool* ok) const {
       row[24 + d] = mode_force_[6 * i + d];
       row[30 + d] = external_force_[6 * i + d];
     }
-    for (int d = 0; d < 36; ++d) row[36 + d] = resultants_[36 * i + d];
+    for (int d = 0; d < kResultantDoubles; ++d)
+      row[36 + d] = resultants_[kResultantDoubles * i + d];
     index[i] = global_index_[i];
   }
   const hsize_t rows = n_owned_, start = first, total = global_particles_;
@@ -62,6 +64,20 @@ PetscErrorCode SphShellSolver::WriteCheckpoint(hid_t file, bool* ok) const {
                                point_columns, start, total) >= 0;
   good = good && io::WriteRows(location, "global_index", H5T_NATIVE_INT64, index.data(), rows, 0,
                                start, total) >= 0;
+  // The bonds' intact flags (one row of max_bonds_ per particle), the broken-bond count and the
+  // first break of each rank.
+  std::vector<double> bonds(static_cast<std::size_t>(max_bonds_) * n_owned_, 0.0);
+  for (std::size_t i = 0; i < n_owned_; ++i)
+    for (std::size_t k = neighbour_offsets_[i], slot = 0; k < neighbour_offsets_[i + 1];
+         ++k, ++slot)
+      bonds[max_bonds_ * i + slot] = pair_intact_[k];
+  good = good && io::WriteRows(location, "bonds", H5T_NATIVE_DOUBLE, bonds.data(), rows, max_bonds_,
+                               start, total) >= 0;
+  const double fracture[5] = {static_cast<double>(broken_bonds_), first_break_time_,
+                              first_break_position_[0], first_break_position_[1],
+                              first_break_position_[2]};
+  good = good &&
+         io::WriteRows(location, "fracture", H5T_NATIVE_DOUBLE, fracture, 1, 5, rank, n_ranks) >= 0;
   const hsize_t n_monitor = monitor_times_.size();
   std::vector<double> monitor(4 * n_monitor);
   for (hsize_t i = 0; i < n_monitor; ++i) {
@@ -152,6 +168,15 @@ PetscErrorCode SphShellSolver::ReadCheckpoint(hid_t file, const std::string& pat
   good = good && io::ReadRows(location, "global_index", H5T_NATIVE_INT64, index.data(), n_owned_, 0,
                               first) >= 0;
   for (std::size_t i = 0; i < n_owned_; ++i) good = good && index[i] == global_index_[i];
+  std::vector<double> bonds(static_cast<std::size_t>(max_bonds_) * n_owned_, 0.0);
+  double fracture[5] = {0.0, -1.0, 0.0, 0.0, 0.0};
+  PetscCheck(shaped("bonds", H5T_NATIVE_DOUBLE, total, max_bonds_) &&
+                 shaped("fracture", H5T_NATIVE_DOUBLE, n_ranks, 5),
+             comm_, PETSC_ERR_FILE_UNEXPECTED,
+             "-restart %s: the SPH shell's bonds are missing or mis-shaped", file_name);
+  good = good && io::ReadRows(location, "bonds", H5T_NATIVE_DOUBLE, bonds.data(), n_owned_,
+                              max_bonds_, first) >= 0;
+  good = good && io::ReadRows(location, "fracture", H5T_NATIVE_DOUBLE, fracture, 1, 5, rank) >= 0;
   std::vector<hsize_t> dims;
   bool same_type = false;
   const bool has_monitor =
@@ -169,6 +194,13 @@ PetscErrorCode SphShellSolver::ReadCheckpoint(hid_t file, const std::string& pat
   PetscCheck(all_good, comm_, PETSC_ERR_FILE_READ,
              "-restart %s: cannot read the SPH shell state (or it belongs to another partition)",
              file_name);
+  for (std::size_t i = 0; i < n_owned_; ++i)
+    for (std::size_t k = neighbour_offsets_[i], slot = 0; k < neighbour_offsets_[i + 1];
+         ++k, ++slot)
+      pair_intact_[k] = bonds[max_bonds_ * i + slot] != 0.0 ? 1 : 0;
+  broken_bonds_ = static_cast<long>(fracture[0]);
+  first_break_time_ = fracture[1];
+  for (int d = 0; d < 3; ++d) first_break_position_[d] = fracture[2 + d];
   for (std::size_t i = 0; i < n_owned_; ++i) {
     const double* row = &state[kStateDoubles * i];
     for (int d = 0; d < 3; ++d) {
@@ -184,7 +216,8 @@ PetscErrorCode SphShellSolver::ReadCheckpoint(hid_t file, const std::string& pat
       mode_force_[6 * i + d] = row[24 + d];
       external_force_[6 * i + d] = row[30 + d];
     }
-    for (int d = 0; d < 36; ++d) resultants_[36 * i + d] = row[36 + d];
+    for (int d = 0; d < kResultantDoubles; ++d)
+      resultants_[kResultantDoubles * i + d] = row[36 + d];
   }
   monitor_times_.resize(dims[0]);
   monitor_displacements_.resize(dims[0]);
@@ -204,7 +237,8 @@ PetscErrorCode SphShellSolver::ReadCheckpoint(hid_t file, const std::string& pat
   stable_dt_ = scalars[9];
   steps_ = static_cast<long>(scalars[10]);
   PetscCall(ExchangeKinematics());
-  PetscCall(ExchangeGhosts(&resultants_, 36));
+  PetscCall(ExchangeGhosts(&resultants_, kResultantDoubles));
+  PetscCall(UpdateBondGradients(false));
   PetscFunctionReturn(0);
 }
 

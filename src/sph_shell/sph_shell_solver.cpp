@@ -18,7 +18,10 @@ namespace {
 
 // Per-particle doubles of the two ghost exchanges.
 constexpr int kKinematicBlock = 12;  // position, director, their increments
-constexpr int kResultantBlock = 36;  // N, M, F, G (column-major 3x3 each)
+constexpr int kResultantBlock = 37;  // N, M, F, G (column-major 3x3 each), failed flag
+// A bond table row per particle: max_bonds_ entries of (neighbour's global index or -1, g (3),
+// intact flag).
+constexpr int kBondDoubles = 5;
 
 Eigen::Map<Matrix3> MatrixAt(std::vector<double>& data, std::size_t offset) {
   return Eigen::Map<Matrix3>(&data[offset]);
@@ -76,8 +79,7 @@ double PlateModulus(const materials::SolidMaterialParameters& material) {
 
 SphShellSolver::~SphShellSolver() {
   PetscSFDestroy(&ghost_sf_);
-  for (MPI_Datatype& type : block_types_)
-    if (type != MPI_DATATYPE_NULL && type != 0) MPI_Type_free(&type);
+  for (auto& [block, type] : block_types_) MPI_Type_free(&type);
 }
 
 PetscErrorCode SphShellSolver::Setup(MPI_Comm comm, const ShellModel& model,
@@ -98,6 +100,10 @@ PetscErrorCode SphShellSolver::Setup(MPI_Comm comm, const ShellModel& model,
   PetscCall(Partition(model));
   PetscCall(BuildNeighbours(model));
   PetscCall(BuildGhostExchange());
+  detached_.assign(n_owned_, 0);
+  broken_bonds_ = 0;
+  first_break_time_ = -1.0;
+  PetscCall(UpdateBondGradients(true));
 
   // Masses, rotational inertia (scaled as the FEM shell's: m max(t^2/12, A/8)) and loads.
   mass_.assign(n_owned_, 0.0);
@@ -261,24 +267,6 @@ PetscErrorCode SphShellSolver::BuildNeighbours(const ShellModel& model) {
         }
     std::sort(list->begin(), list->end());
   };
-  // Corrected gradients of a particle over its neighbours; map neighbour -> g.
-  auto gradients_of = [&](long g, const std::vector<long>& list, std::vector<Vector3>* g_out) {
-    const Vector3 normal(&model.normal[3 * g]);
-    const Vector3 e1(&model.tangent[3 * g]);
-    const Vector3 e2 = normal.cross(e1);
-    std::vector<Vector3> offsets(list.size());
-    std::vector<double> areas(list.size()), factors(list.size());
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const long other = list[k];
-      offsets[k] = Vector3(&model.position[3 * other]) - Vector3(&model.position[3 * g]);
-      areas[k] = model.area[other];
-      factors[k] =
-          ShellKernelGradientFactor(offsets[k].norm(), 0.5 * (smoothing[g] + smoothing[other]));
-    }
-    g_out->assign(list.size(), Vector3::Zero());
-    return CorrectedGradients(e1, e2, static_cast<int>(list.size()), offsets.data(), areas.data(),
-                              factors.data(), g_out->data());
-  };
   // The owned particles' lists; the ghosts are their neighbours owned elsewhere.
   std::vector<std::vector<long>> lists(n_owned_);
   std::vector<long> ghosts;
@@ -317,41 +305,147 @@ PetscErrorCode SphShellSolver::BuildNeighbours(const ShellModel& model) {
     VectorAt(tangent2_, i) = normal.cross(e1);
     VectorAt(reference_, i) = Vector3(&model.position[3 * g]);
   }
-  // Pairs of the owned particles: g_IJ from I's gradients, g_JI from J's (J's own list).
+  // The owned particles' pairs (reference offsets, kernel factors, mode weights) and their rows
+  // of the bond table; the ghosts' rows come from their owners (BuildGhostExchange, then
+  // UpdateBondGradients).
+  long largest_list = 0;
+  for (const auto& list : lists) largest_list = std::max<long>(largest_list, list.size());
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &largest_list, 1, MPI_LONG, MPI_MAX, comm_));
+  max_bonds_ = static_cast<int>(largest_list);
+  PetscCheck(max_bonds_ * kBondDoubles <= 4000, comm_, PETSC_ERR_USER_INPUT,
+             "SPH shell: %d neighbours for one particle, more than the 800 allowed (is "
+             "-sph_shell_h_factor too large?)",
+             max_bonds_);
+  bond_table_.assign(static_cast<std::size_t>(kBondDoubles) * max_bonds_ * n_local_, 0.0);
   neighbour_offsets_.assign(1, 0);
   neighbours_.clear();
-  g_ij_.clear();
-  g_ji_.clear();
   offsets_.clear();
   mode_weight_.clear();
-  std::vector<Vector3> g_i, g_j;
-  std::vector<long> list_j;
+  kernel_factor_.clear();
+  pair_intact_.clear();
   for (std::size_t i = 0; i < n_owned_; ++i) {
     const long gi = global_index_[i];
     const Vector3 x(&model.position[3 * gi]);
-    const bool spans = gradients_of(gi, lists[i], &g_i);
-    PetscCheck(spans, comm_, PETSC_ERR_USER_INPUT,
-               "SPH shell: particle %ld at (%g, %g, %g) has %d neighbours that do not span its "
-               "tangent plane (fewer than 3 particles across a part? refine the spacing)",
-               gi, x[0], x[1], x[2], static_cast<int>(lists[i].size()));
+    for (int k = 0; k < max_bonds_; ++k) BondRow(i)[kBondDoubles * k] = -1.0;
     for (std::size_t k = 0; k < lists[i].size(); ++k) {
       const long gj = lists[i][k];
-      neighbours_of(gj, &list_j);
-      PetscCheck(gradients_of(gj, list_j, &g_j), comm_, PETSC_ERR_USER_INPUT,
-                 "SPH shell: particle %ld has neighbours that do not span its tangent plane "
-                 "(fewer than 3 particles across a part? refine the spacing)",
-                 gj);
-      const auto found = std::lower_bound(list_j.begin(), list_j.end(), gi);
       const Vector3 offset = Vector3(&model.position[3 * gj]) - x;
       const double r = offset.norm();
+      const double h = 0.5 * (smoothing[gi] + smoothing[gj]);
       neighbours_.push_back(local_of.at(gj));
-      g_ij_.push_back(g_i[k]);
-      g_ji_.push_back(g_j[found - list_j.begin()]);
       offsets_.push_back(offset);
-      mode_weight_.push_back(model.area[gi] * model.area[gj] *
-                             ShellKernel(r, 0.5 * (smoothing[gi] + smoothing[gj])) / (r * r));
+      kernel_factor_.push_back(ShellKernelGradientFactor(r, h));
+      mode_weight_.push_back(model.area[gi] * model.area[gj] * ShellKernel(r, h) / (r * r));
+      pair_intact_.push_back(1);
+      BondRow(i)[kBondDoubles * k] = static_cast<double>(gj);
+      BondRow(i)[kBondDoubles * k + 4] = 1.0;
     }
     neighbour_offsets_.push_back(neighbours_.size());
+  }
+  g_ij_.assign(neighbours_.size(), Vector3::Zero());
+  g_ji_.assign(neighbours_.size(), Vector3::Zero());
+  pair_reverse_.assign(neighbours_.size(), 0);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SphShellSolver::UpdateBondGradients(bool setup) {
+  PetscFunctionBeginUser;
+  // Owned rows: g over the intact bonds (a particle whose intact bonds do not span its plane is
+  // detached: no gradients, no stress).
+  std::vector<Vector3> offsets, g;
+  std::vector<double> areas, factors;
+  for (std::size_t i = 0; i < n_owned_; ++i) {
+    const Vector3 e1 = VectorAt(tangent1_, i), e2 = VectorAt(tangent2_, i);
+    offsets.clear();
+    areas.clear();
+    factors.clear();
+    for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k) {
+      if (!pair_intact_[k]) continue;
+      offsets.push_back(offsets_[k]);
+      areas.push_back(area_[neighbours_[k]]);
+      factors.push_back(kernel_factor_[k]);
+    }
+    g.assign(offsets.size(), Vector3::Zero());
+    const bool spans = !offsets.empty() &&
+                       CorrectedGradients(e1, e2, static_cast<int>(offsets.size()), offsets.data(),
+                                          areas.data(), factors.data(), g.data());
+    PetscCheck(spans || !setup, comm_, PETSC_ERR_USER_INPUT,
+               "SPH shell: particle %ld at (%g, %g, %g) has %d neighbours that do not span its "
+               "tangent plane (fewer than 3 particles across a part? refine the spacing)",
+               global_index_[i], reference_[3 * i], reference_[3 * i + 1], reference_[3 * i + 2],
+               static_cast<int>(offsets.size()));
+    detached_[i] = spans ? 0 : 1;
+    double* row = BondRow(i);
+    std::size_t intact = 0;
+    for (std::size_t k = neighbour_offsets_[i], slot = 0; k < neighbour_offsets_[i + 1];
+         ++k, ++slot) {
+      const Vector3 value = pair_intact_[k] && spans ? g[intact] : Vector3::Zero();
+      if (pair_intact_[k]) ++intact;
+      for (int d = 0; d < 3; ++d) row[kBondDoubles * slot + 1 + d] = value[d];
+      row[kBondDoubles * slot + 4] = pair_intact_[k] ? 1.0 : 0.0;
+    }
+  }
+  PetscCall(ExchangeGhosts(&bond_table_, kBondDoubles * max_bonds_));
+  // Each pair's g_IJ from I's row and g_JI from J's (found by I's global index).
+  for (std::size_t i = 0; i < n_owned_; ++i) {
+    const double* row_i = BondRow(i);
+    for (std::size_t k = neighbour_offsets_[i], slot = 0; k < neighbour_offsets_[i + 1];
+         ++k, ++slot) {
+      g_ij_[k] = Vector3(row_i[kBondDoubles * slot + 1], row_i[kBondDoubles * slot + 2],
+                         row_i[kBondDoubles * slot + 3]);
+      const double* row_j = BondRow(neighbours_[k]);
+      if (setup) {
+        int found = -1;
+        for (int r = 0; r < max_bonds_ && found < 0; ++r)
+          if (row_j[kBondDoubles * r] == static_cast<double>(global_index_[i])) found = r;
+        PetscCheck(found >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+                   "SPH shell: the neighbour lists of particles %ld and %ld disagree",
+                   global_index_[i], global_index_[neighbours_[k]]);
+        pair_reverse_[k] = found;
+      }
+      const int r = pair_reverse_[k];
+      g_ji_[k] = Vector3(row_j[kBondDoubles * r + 1], row_j[kBondDoubles * r + 2],
+                         row_j[kBondDoubles * r + 3]);
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SphShellSolver::BreakBonds() {
+  PetscFunctionBeginUser;
+  // A bond breaks where the damage has reached 1 at either of its particles (a failed particle:
+  // damage >= 1 at the failure fraction of its stress points); the flags are those of the last
+  // stress update, exchanged, so both owners of a bond decide alike.
+  long broken_now = 0;
+  for (std::size_t i = 0; i < n_owned_; ++i)
+    for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k)
+      if (pair_intact_[k] && (Failed(i) || Failed(neighbours_[k]))) {
+        pair_intact_[k] = 0;
+        ++broken_now;
+        if (global_index_[i] < global_index_[neighbours_[k]]) ++broken_bonds_;
+      }
+  long any = broken_now;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_LONG, MPI_SUM, comm_));
+  if (any > 0) {
+    if (!(first_break_time_ >= 0.0)) {
+      // Where the first bonds broke: the failed particle of the lowest global index.
+      double record[4] = {std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0};
+      for (std::size_t i = 0; i < n_owned_; ++i)
+        if (Failed(i) && global_index_[i] < record[0]) {
+          record[0] = static_cast<double>(global_index_[i]);
+          for (int d = 0; d < 3; ++d) record[1 + d] = reference_[3 * i + d];
+        }
+      struct {
+        double index;
+        int rank;
+      } mine = {record[0], 0}, best;
+      PetscCallMPI(MPI_Comm_rank(comm_, &mine.rank));
+      PetscCallMPI(MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm_));
+      PetscCallMPI(MPI_Bcast(record, 4, MPI_DOUBLE, best.rank, comm_));
+      first_break_time_ = time_;
+      for (int d = 0; d < 3; ++d) first_break_position_[d] = record[1 + d];
+    }
+    PetscCall(UpdateBondGradients(false));
   }
   PetscFunctionReturn(0);
 }
@@ -388,11 +482,14 @@ PetscErrorCode SphShellSolver::BuildGhostExchange() {
 
 PetscErrorCode SphShellSolver::ExchangeGhosts(std::vector<double>* data, int block) const {
   PetscFunctionBeginUser;
-  MPI_Datatype& type = const_cast<MPI_Datatype&>(block_types_[block]);
-  if (type == 0 || type == MPI_DATATYPE_NULL) {
+  auto found = block_types_.find(block);
+  if (found == block_types_.end()) {
+    MPI_Datatype type;
     PetscCallMPI(MPI_Type_contiguous(block, MPI_DOUBLE, &type));
     PetscCallMPI(MPI_Type_commit(&type));
+    found = block_types_.emplace(block, type).first;
   }
+  const MPI_Datatype type = found->second;
   const std::vector<double> roots(data->begin(), data->begin() + block * n_owned_);
   PetscCall(PetscSFBcastBegin(ghost_sf_, type, roots.data(), data->data(), MPI_REPLACE));
   PetscCall(PetscSFBcastEnd(ghost_sf_, type, roots.data(), data->data(), MPI_REPLACE));
@@ -430,6 +527,7 @@ PetscErrorCode SphShellSolver::UpdateStresses(double dt) {
     Matrix3 position_gradient = Matrix3::Zero(), director_gradient = Matrix3::Zero();
     Matrix3 position_step = Matrix3::Zero(), director_step = Matrix3::Zero();
     for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k) {
+      if (!pair_intact_[k]) continue;
       const std::size_t j = neighbours_[k];
       const Vector3& g = g_ij_[k];
       position_gradient += (VectorAt(position_, j) - x) * g.transpose();
@@ -441,7 +539,9 @@ PetscErrorCode SphShellSolver::UpdateStresses(double dt) {
     const Vector3 e1 = VectorAt(tangent1_, i), e2 = VectorAt(tangent2_, i);
     const Matrix3 new_frame = CorotationalFrame(position_gradient, e1, e2, n);
     Matrix3 resultant = Matrix3::Zero(), moment = Matrix3::Zero();
-    if (dt > 0.0) {
+    int failed_points = 0;
+    for (int p = 0; p < n_points; ++p) failed_points += points_[i * n_points + p].damage >= 1.0;
+    if (dt > 0.0 && !detached_[i]) {
       const Matrix3 mid_position = position_gradient - 0.5 * position_step;
       const Matrix3 mid_director_gradient = director_gradient - 0.5 * director_step;
       const Vector3 mid_director = n - 0.5 * dn;
@@ -472,6 +572,10 @@ PetscErrorCode SphShellSolver::UpdateStresses(double dt) {
     MatrixAt(resultants_, base + 9) = moment;
     MatrixAt(resultants_, base + 18) = position_gradient + n * normal0.transpose();
     MatrixAt(resultants_, base + 27) = director_gradient;
+    resultants_[base + 36] =
+        numerics_.failure_fraction > 0.0 && failed_points >= numerics_.failure_fraction * n_points
+            ? 1.0
+            : 0.0;
   }
   PetscCall(ExchangeGhosts(&resultants_, kResultantBlock));
   PetscFunctionReturn(0);
@@ -491,6 +595,7 @@ PetscErrorCode SphShellSolver::ComputeForces(double time) {
     Vector3 force = Vector3::Zero(), director_force = Vector3::Zero();
     Vector3 mode_force = Vector3::Zero(), mode_director_force = Vector3::Zero();
     for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k) {
+      if (!pair_intact_[k]) continue;
       const std::size_t j = neighbours_[k];
       const std::size_t base_j = kResultantBlock * j;
       AddPairForce(area_[i], resultant_i, moment_i, g_ij_[k], area_[j],
@@ -603,6 +708,7 @@ PetscErrorCode SphShellSolver::Step(double dt) {
     VectorAt(director_, i) = n_new;
   }
   PetscCall(ExchangeKinematics());
+  PetscCall(BreakBonds());
   // Stresses and forces at the new configuration; the step's work by the midpoint rule.
   const std::vector<double> internal_old = internal_force_, mode_old = mode_force_,
                             external_old = external_force_;
@@ -682,6 +788,24 @@ PetscErrorCode SphShellSolver::MaxPlasticStrainAndDamage(double* plastic_strain,
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode SphShellSolver::BrokenBonds(long* count, double* crack_length) const {
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Allreduce(&broken_bonds_, count, 1, MPI_LONG, MPI_SUM, comm_));
+  double length = 0.0;
+  for (std::size_t i = 0; i < n_owned_; ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k)
+      nearest = std::min(nearest, offsets_[k].norm());
+    for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k) {
+      const double r = offsets_[k].norm();
+      if (!pair_intact_[k] && global_index_[i] < global_index_[neighbours_[k]] && r < 1.2 * nearest)
+        length += r;
+    }
+  }
+  PetscCallMPI(MPI_Allreduce(&length, crack_length, 1, MPI_DOUBLE, MPI_SUM, comm_));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SphShellSolver::Momentum(std::array<double, 3>* momentum) const {
   PetscFunctionBeginUser;
   double sum[3] = {0.0, 0.0, 0.0};
@@ -695,7 +819,8 @@ PetscErrorCode SphShellSolver::Momentum(std::array<double, 3>* momentum) const {
 void SphShellSolver::OutputFields(std::vector<double>* position, std::vector<double>* displacement,
                                   std::vector<double>* velocity, std::vector<double>* director,
                                   std::vector<double>* plastic_strain, std::vector<double>* damage,
-                                  std::vector<double>* resultants) const {
+                                  std::vector<double>* resultants,
+                                  std::vector<double>* broken_bonds) const {
   const int n_points = numerics_.n_thickness_points;
   position->assign(position_.begin(), position_.begin() + 3 * n_owned_);
   velocity->assign(velocity_.begin(), velocity_.begin() + 3 * n_owned_);
@@ -705,6 +830,12 @@ void SphShellSolver::OutputFields(std::vector<double>* position, std::vector<dou
   plastic_strain->assign(n_owned_, 0.0);
   damage->assign(n_owned_, 0.0);
   resultants->assign(6 * n_owned_, 0.0);
+  if (broken_bonds) {
+    broken_bonds->assign(n_owned_, 0.0);
+    for (std::size_t i = 0; i < n_owned_; ++i)
+      for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k)
+        (*broken_bonds)[i] += pair_intact_[k] ? 0.0 : 1.0;
+  }
   for (std::size_t i = 0; i < n_owned_; ++i) {
     for (int p = 0; p < n_points; ++p) {
       const materials::SolidPointState& point = points_[i * n_points + p];

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,9 @@ struct ShellNumerics {
   double shear_alpha = 0.1;  // shear stabilisation t^2/(t^2 + alpha A) (-sph_shell_shear_alpha)
   double dt_safety = 0.7;    // fraction of min nearest-neighbour distance / c
   double fixed_dt = 0.0;     // -sph_shell_dt (0: the stable step)
+  // A particle fails when the damage is 1 at this fraction of its points (0: never); its bonds
+  // break (-sph_shell_failure_fraction).
+  double failure_fraction = 1.0;
 };
 
 // The energy budget [J] (global sums): kinetic + internal + mode_control - external_work
@@ -106,6 +110,19 @@ class SphShellSolver {
   const std::vector<std::array<double, 3>>& monitor_displacements() const {
     return monitor_displacements_;
   }
+  // Broken bonds, and the crack length: the broken bonds between nearest neighbours (within 1.2
+  // times the particle's nearest distance), each its length (on a lattice, the crack face it
+  // cuts). Global; collective.
+  PetscErrorCode BrokenBonds(long* count, double* crack_length) const;
+  // The failed flag of each owned particle (damage 1 at the failure fraction of its points).
+  std::vector<char> OwnedFailed() const {
+    std::vector<char> failed(n_owned_);
+    for (std::size_t i = 0; i < n_owned_; ++i) failed[i] = Failed(i) ? 1 : 0;
+    return failed;
+  }
+  // The time and reference position of the first bonds' break (time < 0: none yet).
+  double first_break_time() const { return first_break_time_; }
+  const double* first_break_position() const { return first_break_position_; }
   // Largest equivalent plastic strain and damage over every stress point (global). Collective.
   PetscErrorCode MaxPlasticStrainAndDamage(double* plastic_strain, double* damage) const;
   // The translational momentum sum m v (v^(n+1/2) after a step), global. Collective.
@@ -121,12 +138,13 @@ class SphShellSolver {
 
   // Fields of the owned particles for output: position, displacement, velocity, director (3
   // each), plastic strain and damage (largest over the particle's points), the membrane and
-  // bending resultants in the co-rotational frame (N_xx, N_yy, N_xy, M_xx, M_yy, M_xy). Not
-  // collective.
+  // bending resultants in the co-rotational frame (N_xx, N_yy, N_xy, M_xx, M_yy, M_xy), and the
+  // number of each particle's broken bonds. Not collective.
   void OutputFields(std::vector<double>* position, std::vector<double>* displacement,
                     std::vector<double>* velocity, std::vector<double>* director,
                     std::vector<double>* plastic_strain, std::vector<double>* damage,
-                    std::vector<double>* resultants) const;
+                    std::vector<double>* resultants,
+                    std::vector<double>* broken_bonds = nullptr) const;
 
   // Checkpoint: every piece of state the next step reads as group /sph_shell of the open
   // parallel HDF5 file; *ok false where an HDF5 call failed on this rank. Collective.
@@ -143,6 +161,16 @@ class SphShellSolver {
   // The ghosts' positions, directors and their last increments from their owners.
   PetscErrorCode ExchangeKinematics();
   PetscErrorCode UpdateStresses(double dt);
+  // The corrected gradients of the owned particles over their intact bonds, their rows of the
+  // bond table exchanged to the ghosts, and every pair's g_IJ, g_JI (at set-up: also each pair's
+  // place in the neighbour's row). Collective.
+  PetscErrorCode UpdateBondGradients(bool setup);
+  // Breaks the bonds of failed particles (then updates the gradients). Collective.
+  PetscErrorCode BreakBonds();
+  double* BondRow(std::size_t particle) {
+    return &bond_table_[static_cast<std::size_t>(5) * max_bonds_ * particle];
+  }
+  bool Failed(std::size_t particle) const { return resultants_[37 * particle + 36] > 0.5; }
   PetscErrorCode ComputeForces(double time);
   // The accelerations of owned particle i at the current forces (damping on the lagged
   // velocity), and the velocity conditions (fixed, prescribed dofs; no drilling spin).
@@ -160,7 +188,8 @@ class SphShellSolver {
   double area_load_[3] = {0.0, 0.0, 0.0};
   double damping_ = 0.0;
   PetscSF ghost_sf_ = nullptr;
-  MPI_Datatype block_types_[64] = {};
+  // Contiguous MPI types of the exchanges, by block size (doubles per particle).
+  mutable std::map<int, MPI_Datatype> block_types_;
 
   // Local particles: owned [0, n_owned), then ghosts [n_owned, n_local), each in global order.
   std::size_t n_owned_ = 0, n_local_ = 0;
@@ -178,7 +207,16 @@ class SphShellSolver {
   std::vector<std::size_t> neighbour_offsets_;
   std::vector<std::size_t> neighbours_;
   std::vector<Vector3> g_ij_, g_ji_, offsets_;
-  std::vector<double> mode_weight_;  // c_IJ without the material stiffness: A_I A_J W / |X|^2
+  std::vector<double> mode_weight_;    // c_IJ without the material stiffness: A_I A_J W / |X|^2
+  std::vector<double> kernel_factor_;  // the kernel gradient factor F_IJ of each pair
+  std::vector<char> pair_intact_;      // 0 once the bond has broken
+  std::vector<int> pair_reverse_;      // the pair's slot in the neighbour's bond row
+  int max_bonds_ = 0;                  // the longest neighbour list
+  // Per local particle, max_bonds_ slots of (neighbour's global index or -1, g (3), intact).
+  std::vector<double> bond_table_;
+  std::vector<char> detached_;  // owned particles without a spanning set of intact bonds
+  long broken_bonds_ = 0;       // bonds broken on this rank's side (counted once, lower index)
+  double first_break_time_ = -1.0, first_break_position_[3] = {0.0, 0.0, 0.0};
   // State: position, velocity (v^(n+1/2)), director, angular velocity (local: ghosts updated by
   // the exchange), position and director increments of the last step.
   std::vector<double> position_, velocity_, director_, spin_;

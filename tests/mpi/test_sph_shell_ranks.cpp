@@ -1,5 +1,6 @@
 // The SPH shell gives the same answer on 1 rank and on all ranks of the world communicator: a
-// clamped elastoplastic plate given an initial velocity and a decaying pressure, compared to
+// clamped elastoplastic plate given an initial velocity and a decaying pressure, which tears
+// (bonds break across the ranks' boundary), compared to
 // round-off (every particle's state depends only on its own neighbours, summed in the same order
 // on any partition).
 #include <gtest/gtest.h>
@@ -22,13 +23,14 @@ struct SphRunResult {
   double centre_deflection = NAN, internal = NAN, kinetic = NAN, mode_control = NAN;
   double plastic_strain = NAN, damage = NAN;
   std::array<double, 3> momentum = {NAN, NAN, NAN};
-  long owned_min = 0;
+  long owned_min = 0, broken = -1;
 };
 
 SphRunResult RunSphPlate(MPI_Comm comm) {
   PushedOptions options(
       "-shell_plate_size 0.5,0.5 -shell_plate_cells 12,12 -shell_part_plate_thickness 0.005 "
-      "-shell_initial_velocity 0,0,40 -shell_pressure 1e5 -shell_pressure_history exponential "
+      "-shell_initial_velocity 0,0,100 -material_steel_failure_d1 0.05 -shell_pressure 1e5 "
+      "-shell_pressure_history exponential "
       "-shell_pressure_time 1e-4 -shell_bc_edge_xmin clamped -shell_bc_edge_xmax clamped "
       "-shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped");
   SphRunResult result;
@@ -47,6 +49,8 @@ SphRunResult RunSphPlate(MPI_Comm comm) {
   result.mode_control = solver.energies().mode_control;
   if (solver.MaxPlasticStrainAndDamage(&result.plastic_strain, &result.damage)) return result;
   if (solver.Momentum(&result.momentum)) return result;
+  double crack_length = 0.0;
+  if (solver.BrokenBonds(&result.broken, &crack_length)) return result;
   long owned = solver.owned_particles();
   MPI_Allreduce(&owned, &result.owned_min, 1, MPI_LONG, MPI_MIN, comm);
   return result;
@@ -63,6 +67,8 @@ TEST(SphShellRanks, ElastoplasticPlateAgreesOnOneRankAndAllRanks) {
   ASSERT_TRUE(std::isfinite(all.centre_deflection));
   EXPECT_GT(all.owned_min, 0);  // every rank holds part of the plate
   EXPECT_GT(all.plastic_strain, 0.0);
+  EXPECT_GT(all.broken, 0);  // the plate tears (bonds break) on the way
+  EXPECT_EQ(all.broken, one.broken);
   auto relative = [](double a, double b) {
     return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
   };

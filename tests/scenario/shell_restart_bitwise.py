@@ -3,7 +3,8 @@
 restarted with -restart ends exactly as a run never interrupted -- every frame of fields.h5, the
 final checkpoint state (/shell or /sph_shell) and the summary figures bit for bit -- on 1 and on 2
 ranks. The FEM plate erodes (36 cells by the end) so the eroded flags, records and energies cross
-the restart too; the SPH plate yields, so its stress points' histories do."""
+the restart too; the SPH plate's bonds break (146 by the end, from 0.71 ms), so its bond states
+and stress points' histories do."""
 import json
 import os
 import shutil
@@ -40,8 +41,11 @@ for model, n_ranks in (("fem", 1), ("fem", 2), ("sph", 1), ("sph", 2)):
     for directory in (whole, killed):
         shutil.rmtree(directory, ignore_errors=True)
     run_undex(args, n_ranks, options + ["-output_dir", whole])
+    # (the SPH plate's bonds break from 0.71 ms: killed after the checkpoint at 0.9 ms, the broken
+    # bonds cross the restart)
+    kill_after = "2" if model == "fem" else "3"
     crash = run_undex(args, n_ranks, options + ["-output_dir", killed,
-                                              "-undex_kill_after_checkpoint", "2"],
+                                              "-undex_kill_after_checkpoint", kill_after],
                       expect_success=False)
     if crash.returncode == 0:
         print(f"{model} np={n_ranks}: the run meant to be killed exited normally")
@@ -65,10 +69,13 @@ for model, n_ranks in (("fem", 1), ("fem", 2), ("sph", 1), ("sph", 2)):
         if summaries[0][section]["structure"] != summaries[1][section]["structure"]:
             different.append(f"summary.json:{section}.structure")
     figures = summaries[0]["figures"]["structure"]
-    # What must cross the restart: eroded cells (FEM), plastic strain (SPH).
-    crossing = figures["eroded_cells"] if model == "fem" else figures["max_plastic_strain"]
+    # What must cross the restart: eroded cells (FEM), bonds broken before the checkpoint (SPH).
+    if model == "fem":
+        crossing = figures["eroded_cells"]
+    else:
+        crossing = figures["broken_bonds"] if figures["first_break_time"] < crash_time else 0
     print(f"{model} np={n_ranks}: killed after the checkpoint at t = {crash_time:.6g}; "
-          f"{summaries[0]['steps']} steps, {'eroded' if model == 'fem' else 'plastic strain'} "
+          f"{summaries[0]['steps']} steps, {'eroded' if model == 'fem' else 'broken bonds'} "
           f"{crossing}; differing: {different or 'none'}")
     if different or not crossing > 0:
         failures += 1

@@ -160,11 +160,8 @@ TEST(SphShell, SimplySupportedFirstFrequencyConverges) {
 // 10 increments with dynamic relaxation; the strip's edges hold uy, rx, rz (a planar test).
 // cases/plate_impulse (a clamped 0.5 m, 5 mm mild-steel plate given 50 m/s) on the same 24 x 24
 // cells: the SPH shell's peak and final centre deflections within 5% of the FEM shell's.
-TEST(SphShell, PlateImpulseAgreesWithTheFemShell) {
-  const std::string options =
-      "-shell_plate_size 0.5,0.5 -shell_plate_cells 24,24 -shell_part_plate_thickness 0.005 "
-      "-shell_initial_velocity 0,0,50" +
-      EdgeConditions("clamped");
+// Peak and final centre deflections of the SPH shell and of the FEM shell under the same options.
+void CompareWithTheFemShell(const std::string& options, double end_time, const char* name) {
   auto peak_and_final = [](const std::vector<std::array<double, 3>>& history) {
     double peak = 0.0;
     for (const auto& u : history) peak = std::max(peak, u[2]);
@@ -174,7 +171,7 @@ TEST(SphShell, PlateImpulseAgreesWithTheFemShell) {
   MakePlate(options, &plate);
   undex::sph_shell::SphShellSolver sph;
   ASSERT_EQ(sph.Setup(PETSC_COMM_WORLD, plate.model, plate.numerics), 0);
-  ASSERT_EQ(sph.Run(4e-3, -1, true), 0);
+  ASSERT_EQ(sph.Run(end_time, -1, true), 0);
   std::array<double, 2> fem_figures;
   {
     PushedOptions pushed(options);
@@ -182,18 +179,99 @@ TEST(SphShell, PlateImpulseAgreesWithTheFemShell) {
     ASSERT_EQ(undex::fem::ReadShellSettings(PETSC_COMM_WORLD, &settings), 0);
     undex::fem::ShellSolver fem;
     ASSERT_EQ(fem.Setup(PETSC_COMM_WORLD, settings), 0);
-    ASSERT_EQ(fem.Run(4e-3, -1, true), 0);
+    ASSERT_EQ(fem.Run(end_time, -1, true), 0);
     fem_figures = peak_and_final(fem.monitor_displacements());
   }
   const std::array<double, 2> sph_figures = peak_and_final(sph.monitor_displacements());
   PetscPrintf(PETSC_COMM_WORLD,
-              "plate impulse 24x24: peak %.4g mm (FEM %.4g, %+.2f%%), final %.4g mm (FEM %.4g, "
-              "%+.2f%%)\n",
+              "%s: peak %.4g mm (FEM %.4g, %+.2f%%), final %.4g mm (FEM %.4g, %+.2f%%)\n", name,
               1e3 * sph_figures[0], 1e3 * fem_figures[0],
               100.0 * (sph_figures[0] / fem_figures[0] - 1.0), 1e3 * sph_figures[1],
               1e3 * fem_figures[1], 100.0 * (sph_figures[1] / fem_figures[1] - 1.0));
   EXPECT_NEAR(sph_figures[0] / fem_figures[0], 1.0, 0.05);
   EXPECT_NEAR(sph_figures[1] / fem_figures[1], 1.0, 0.05);
+}
+
+TEST(SphShell, PlateImpulseAgreesWithTheFemShell) {
+  CompareWithTheFemShell(
+      "-shell_plate_size 0.5,0.5 -shell_plate_cells 24,24 -shell_part_plate_thickness 0.005 "
+      "-shell_initial_velocity 0,0,50" +
+          EdgeConditions("clamped"),
+      4e-3, "plate impulse 24x24");
+}
+
+// The charge's load law (-shell_pressure_profile charge): 50 g of TNT 0.1 m below the centre of a
+// clamped 0.5 m, 5 mm plate, to 1 ms; within 5% of the FEM shell.
+TEST(SphShell, ChargeLoadAgreesWithTheFemShell) {
+  CompareWithTheFemShell(
+      "-shell_plate_size 0.5,0.5 -shell_plate_cells 20,20 -shell_part_plate_thickness 0.005 "
+      "-shell_pressure_profile charge -shell_charge_mass 0.05 -shell_charge_centre 0.25,0.25,-0.1" +
+          EdgeConditions("clamped"),
+      1e-3, "charge 50 g at 0.1 m, 20x20");
+}
+
+// Fracture: a clamped 0.5 m, 5 mm plate under a centred gaussian impulse (3 GPa e^(-t/20 us),
+// radius 40 mm) strong enough to tear. The first bonds break inside the loaded area, the hole
+// (the failed particles' reference area) changes by less than 15% from 24^2 to 48^2 cells, no
+// particle leaves faster than the impulse can drive it, nothing is NaN, and the energy budget
+// closes within 1% of the work done.
+struct FractureResult {
+  double hole_area = NAN, first_break_radius = NAN, fastest = NAN, budget = NAN;
+  long broken = 0;
+};
+
+FractureResult RunTearingPlate(int cells) {
+  SphPlate plate;
+  MakePlate("-shell_plate_size 0.5,0.5 -shell_plate_cells " + std::to_string(cells) + "," +
+                std::to_string(cells) +
+                " -shell_part_plate_thickness 0.005 -shell_pressure 3e9 "
+                "-shell_pressure_history exponential -shell_pressure_time 2e-5 "
+                "-shell_pressure_profile gaussian -shell_pressure_radius 0.04" +
+                EdgeConditions("clamped"),
+            &plate);
+  FractureResult result;
+  undex::sph_shell::SphShellSolver solver;
+  if (solver.Setup(PETSC_COMM_WORLD, plate.model, plate.numerics)) return result;
+  if (solver.Run(3e-4, -1, true)) return result;
+  double crack_length = 0.0;
+  if (solver.BrokenBonds(&result.broken, &crack_length)) return result;
+  const std::vector<char> failed = solver.OwnedFailed();
+  double area = 0.0;
+  for (std::size_t i = 0; i < failed.size(); ++i)
+    if (failed[i]) area += plate.model.area[solver.owned_global()[i]];
+  MPI_Allreduce(&area, &result.hole_area, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  const double* where = solver.first_break_position();
+  result.first_break_radius = std::hypot(where[0] - 0.25, where[1] - 0.25);
+  std::vector<double> x, u, v, n, plastic, damage, resultants;
+  solver.OutputFields(&x, &u, &v, &n, &plastic, &damage, &resultants);
+  double fastest = 0.0;
+  for (std::size_t i = 0; i + 2 < v.size(); i += 3)
+    fastest = std::max(fastest, std::sqrt(v[i] * v[i] + v[i + 1] * v[i + 1] + v[i + 2] * v[i + 2]));
+  MPI_Allreduce(&fastest, &result.fastest, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  const auto& e = solver.energies();
+  result.budget =
+      (e.kinetic + e.internal + e.mode_control - e.external_work + e.damped - e.initial_kinetic) /
+      e.external_work;
+  return result;
+}
+
+TEST(SphShell, CentredImpulseTearsAHoleThatConverges) {
+  const FractureResult coarse = RunTearingPlate(24), fine = RunTearingPlate(48);
+  // The impulse per area at the centre, P theta / (rho t), bounds the particles' speed.
+  const double impulse_speed = 3e9 * 2e-5 / (7850.0 * 0.005);
+  for (const FractureResult& r : {coarse, fine}) {
+    PetscPrintf(PETSC_COMM_WORLD,
+                "tearing plate: %ld broken bonds, hole %.5g m^2 (equivalent radius %.4g mm), "
+                "first break %.4g mm from the centre, fastest particle %.4g m/s (impulse %.4g), "
+                "budget %+.2e\n",
+                r.broken, r.hole_area, 1e3 * std::sqrt(r.hole_area / kPi),
+                1e3 * r.first_break_radius, r.fastest, impulse_speed, r.budget);
+    EXPECT_GT(r.broken, 0);
+    EXPECT_LT(r.first_break_radius, 2.0 * 0.04);
+    EXPECT_LT(r.fastest, impulse_speed);
+    EXPECT_LT(std::fabs(r.budget), 0.01);
+  }
+  EXPECT_NEAR(fine.hole_area / coarse.hole_area, 1.0, 0.15);
 }
 
 // Disabled: the SPH shell does not meet 3% yet (docs/verification.md: 4.0 / 9.7 / 11.9% of L at
