@@ -1,6 +1,8 @@
 // The run loop of every scene; see run_loop.hpp.
 #include "app/run_loop.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <csignal>
 #include <functional>
@@ -109,6 +111,15 @@ PetscErrorCode RunScene(MPI_Comm comm, const std::string& scene_name, const RunC
       context.checkpoint_interval, end_time / context.checkpoint_interval, end_time,
       kMaxCheckpoints);
   if (restarting) {
+    // The option named where the directory has no checkpoint (the reader names only the file).
+    PetscMPIInt rank = 0;
+    PetscCallMPI(MPI_Comm_rank(comm, &rank));
+    const std::string path = io::CheckpointPath(context.restart_dir);
+    int readable = rank == 0 ? access(path.c_str(), R_OK) == 0 : 0;
+    PetscCallMPI(MPI_Bcast(&readable, 1, MPI_INT, 0, comm));
+    PetscCheck(readable, comm, PETSC_ERR_FILE_OPEN,
+               "-restart %s: cannot read checkpoint %s: no such file", context.restart_dir.c_str(),
+               path.c_str());
     sph::Particles particles;
     io::CheckpointState state;
     PetscCall(io::ReadCheckpoint(comm, context.restart_dir, &particles, &state, nullptr,
