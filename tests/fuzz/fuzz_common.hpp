@@ -2,11 +2,13 @@
 // no signal handler of its own (AddressSanitizer and libFuzzer keep theirs), and the fuzzed bytes
 // written to a file of this process, since every reader under test opens a file by name.
 #pragma once
+#include <dirent.h>
 #include <petscsys.h>
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
+#include <set>
 #include <string>
 
 namespace undex::fuzz {
@@ -41,5 +43,32 @@ inline bool WriteBytes(const std::string& path, const std::uint8_t* data, std::s
   const bool written = std::fwrite(data, 1, size, file) == size;
   return std::fclose(file) == 0 && written;
 }
+
+// The file descriptors open now.
+inline std::set<int> OpenDescriptors() {
+  std::set<int> descriptors;
+  DIR* directory = opendir("/proc/self/fd");
+  if (!directory) return descriptors;
+  while (const dirent* entry = readdir(directory))
+    if (entry->d_name[0] != '.') descriptors.insert(std::atoi(entry->d_name));
+  descriptors.erase(dirfd(directory));
+  closedir(directory);
+  return descriptors;
+}
+
+// Closes, when it goes out of scope, every descriptor opened during its lifetime and left open:
+// PETSc 3.18's plain options-file reader leaks its file on a malformed file (harmless once per
+// undex run, but a long fuzz would run out of descriptors).
+class CloseLeakedDescriptors {
+ public:
+  CloseLeakedDescriptors() : before_(OpenDescriptors()) {}
+  ~CloseLeakedDescriptors() {
+    for (int descriptor : OpenDescriptors())
+      if (!before_.count(descriptor)) close(descriptor);
+  }
+
+ private:
+  std::set<int> before_;
+};
 
 }  // namespace undex::fuzz

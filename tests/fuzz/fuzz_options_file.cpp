@@ -13,6 +13,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   undex::fuzz::InitializePetsc();
   if (size == 0) return 0;
+  const undex::fuzz::CloseLeakedDescriptors close_leaked;
   const bool yaml = data[0] & 1;
   const std::string path = undex::fuzz::ScratchPath(yaml ? ".yaml" : ".txt");
   // "@self@" in an input stands for the file's own path (a file that names itself).
