@@ -164,6 +164,22 @@ PetscErrorCode SphShellSolver::Setup(MPI_Comm comm, const ShellModel& model,
       if (prescribed_[i]) velocity_[3 * i + d] = prescribed_velocity_[3 * i + d];
     }
   PetscCall(UpdateStresses(0.0));
+  // The defects of the reference configuration (zero on a flat plate, not on a curved shell):
+  // the mode control acts on their change.
+  reference_defect_.assign(neighbours_.size(), Vector3::Zero());
+  reference_director_defect_.assign(neighbours_.size(), Vector3::Zero());
+  for (std::size_t i = 0; i < n_owned_; ++i)
+    for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k) {
+      const std::size_t j = neighbours_[k];
+      reference_defect_[k] =
+          ModeControlDefect(MatrixAt(resultants_, kResultantBlock * i + 18),
+                            MatrixAt(resultants_, kResultantBlock * j + 18), offsets_[k],
+                            VectorAt(position_, j) - VectorAt(position_, i));
+      reference_director_defect_[k] =
+          ModeControlDefect(MatrixAt(resultants_, kResultantBlock * i + 27),
+                            MatrixAt(resultants_, kResultantBlock * j + 27), offsets_[k],
+                            VectorAt(director_, j) - VectorAt(director_, i));
+    }
   PetscCall(ComputeForces(0.0));
   double kinetic = KineticEnergyAtStepEnd(0.0);
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &kinetic, 1, MPI_DOUBLE, MPI_SUM, comm_));
@@ -613,7 +629,8 @@ PetscErrorCode SphShellSolver::ComputeForces(double time) {
       // The defect's part along the director is a bending mode: its stiffness is the bending
       // stiffness over the spacing squared, not the membrane stiffness.
       const Vector3 defect = ModeControlDefect(gradient_i, MatrixAt(resultants_, base_j + 18),
-                                               offsets_[k], VectorAt(position_, j) - x);
+                                               offsets_[k], VectorAt(position_, j) - x) -
+                             reference_defect_[k];
       const double normal_part = defect.dot(n);
       const double spacing_squared = 0.5 * (area_[i] + area_[j]);
       mode_force -=
@@ -621,8 +638,9 @@ PetscErrorCode SphShellSolver::ComputeForces(double time) {
                     numerics_.bending_mode_control * bending / spacing_squared * normal_part * n);
       mode_director_force -=
           weight * numerics_.bending_mode_control * bending *
-          ModeControlDefect(director_gradient_i, MatrixAt(resultants_, base_j + 27), offsets_[k],
-                            VectorAt(director_, j) - n);
+          (ModeControlDefect(director_gradient_i, MatrixAt(resultants_, base_j + 27), offsets_[k],
+                             VectorAt(director_, j) - n) -
+           reference_director_defect_[k]);
     }
     director_force -= area_[i] * (resultant_i * VectorAt(normal0_, i));
     for (int d = 0; d < 3; ++d) {

@@ -210,8 +210,11 @@ class SphShellSolver {
   std::vector<double> mode_weight_;    // c_IJ without the material stiffness: A_I A_J W / |X|^2
   std::vector<double> kernel_factor_;  // the kernel gradient factor F_IJ of each pair
   std::vector<char> pair_intact_;      // 0 once the bond has broken
-  std::vector<int> pair_reverse_;      // the pair's slot in the neighbour's bond row
-  int max_bonds_ = 0;                  // the longest neighbour list
+  // The mode-control defects of the reference configuration, per pair (the control acts on
+  // their change: a curved shell at rest is force free).
+  std::vector<Vector3> reference_defect_, reference_director_defect_;
+  std::vector<int> pair_reverse_;  // the pair's slot in the neighbour's bond row
+  int max_bonds_ = 0;              // the longest neighbour list
   // Per local particle, max_bonds_ slots of (neighbour's global index or -1, g (3), intact).
   std::vector<double> bond_table_;
   std::vector<char> detached_;  // owned particles without a spanning set of intact bonds

@@ -15,6 +15,7 @@
 #include "fem/shell_solver.hpp"
 #include "sph_shell/sph_shell_solver.hpp"
 #include "support/scoped_options.hpp"
+#include "support/shell_meshes.hpp"
 
 namespace {
 
@@ -272,6 +273,53 @@ TEST(SphShell, CentredImpulseTearsAHoleThatConverges) {
     EXPECT_LT(std::fabs(r.budget), 0.01);
   }
   EXPECT_NEAR(fine.hole_area / coarse.hole_area, 1.0, 0.15);
+}
+
+// A curved shell from a Gmsh mesh: the Scordelis-Lo roof (R = 25, L = 50, 40 degrees, t = 0.25,
+// E = 4.32e8, nu = 0, 90 per area downward, in the linear range: the load times 1e-4), quarter
+// model, by dynamic relaxation (damping 3/s, 30 s): the deflection at the free edge's midside
+// against 0.3024 (MacNeal & Harder 1985). A curved reference is force free only because the mode
+// control acts on the change of its defects (theory/sph_shell.md).
+double SphRoofRatio(int cells) {
+  undex::test_support::StructuredShellMesh mesh;
+  const double radius = 25.0, half_angle = 40.0 * kPi / 180.0;
+  mesh.surface = [=](double u, double v) {
+    const double phi = v * half_angle;
+    return std::array<double, 3>{u * 25.0, radius * std::sin(phi), radius * std::cos(phi)};
+  };
+  mesh.cells_u = mesh.cells_v = cells;
+  mesh.edge_names = {"midspan", "diaphragm", "crown", "free_edge"};
+  const std::string path =
+      undex::test_support::WriteStructuredShellMesh("sph_roof" + std::to_string(cells), mesh);
+  char monitor[96];
+  std::snprintf(monitor, sizeof(monitor), "0,%.17g,%.17g", radius * std::sin(half_angle),
+                radius * std::cos(half_angle));
+  SphPlate plate;
+  MakePlate("-shell_mesh " + path +
+                " -shell_part_shell_thickness 0.25 -shell_part_shell_material roof "
+                "-material_roof_model elastic -material_roof_E 4.32e8 -material_roof_nu 0 "
+                "-material_roof_rho 360 -shell_area_load 0,0,-0.009 -shell_bc_diaphragm uy,uz "
+                "-shell_bc_midspan ux,ry,rz -shell_bc_crown uy,rx,rz -shell_damping 3 "
+                "-shell_monitor_point " +
+                monitor,
+            &plate);
+  undex::sph_shell::SphShellSolver solver;
+  if (solver.Setup(PETSC_COMM_WORLD, plate.model, plate.numerics)) return NAN;
+  if (solver.Run(30.0, -1, true)) return NAN;
+  return -solver.monitor_displacements().back()[2] / 1e-4 / 0.3024;
+}
+
+TEST(SphShell, ScordelisLoRoofFromAGmshMeshConverges) {
+  std::vector<double> errors;
+  for (int cells : {8, 16}) {
+    const double ratio = SphRoofRatio(cells);
+    errors.push_back(ratio - 1.0);
+    PetscPrintf(PETSC_COMM_WORLD, "SPH Scordelis-Lo %dx%d: w_A / 0.3024 = %.4f\n", cells, cells,
+                ratio);
+  }
+  // Too soft on coarse meshes, the error falls by more than half per halving of the spacing.
+  EXPECT_LT(std::fabs(errors[1]), 0.5 * std::fabs(errors[0]));
+  EXPECT_LT(std::fabs(errors[1]), 0.2);
 }
 
 // Disabled: the SPH shell does not meet 3% yet (docs/verification.md: 4.0 / 9.7 / 11.9% of L at
