@@ -26,25 +26,26 @@ std::vector<std::string> ExtractOptionsFiles(int* argc, char** argv) {
 
 namespace {
 
-// True where the file, comments ('#' to the end of a line) left out, names another options file
-// (-options_file, -options_file_yaml, -options_string_yaml; PETSc's names ignore case): PETSc
-// would read it in turn, and a file naming itself recurses until the stack overflows.
-bool NamesAnotherOptionsFile(std::FILE* handle) {
+// Why an options file is refused before PETSc reads it, or an empty string: a NUL byte (not a
+// text file; PETSc's reader and ours would see different lines), or a line that, comments ('#' to
+// the end of the line) left out, names another options file (-options_file, -options_file_yaml,
+// -options_string_yaml; PETSc's names ignore case): PETSc would read that file in turn, and a
+// file naming itself recursed until the stack overflowed.
+std::string RefusedOptionsFile(std::FILE* handle) {
+  std::string text;
   char chunk[4096];
-  bool in_comment = false;  // a '#' earlier on this line (a long line spans several chunks)
-  while (std::fgets(chunk, sizeof chunk, handle)) {
-    const bool line_ends = std::strchr(chunk, '\n') != nullptr;
-    if (!in_comment) {
-      for (char* c = chunk; *c; ++c) *c = static_cast<char>(std::tolower((unsigned char)*c));
-      char* hash = std::strchr(chunk, '#');
-      if (hash) *hash = '\0';
-      in_comment = hash != nullptr;
-      if (std::strstr(chunk, "options_file") || std::strstr(chunk, "options_string_yaml"))
-        return true;
-    }
-    if (line_ends) in_comment = false;
+  for (size_t n; (n = std::fread(chunk, 1, sizeof chunk, handle)) > 0;) text.append(chunk, n);
+  if (text.find('\0') != std::string::npos) return "not a text file (it holds a NUL byte)";
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    line = line.substr(0, line.find('#'));
+    for (char& c : line) c = static_cast<char>(std::tolower((unsigned char)c));
+    if (line.find("options_file") != std::string::npos ||
+        line.find("options_string_yaml") != std::string::npos)
+      return "names another options file (options_file inside a file is not read; give each "
+             "file with its own -options_file)";
   }
-  return false;
+  return "";
 }
 
 }  // namespace
@@ -56,12 +57,10 @@ PetscErrorCode InsertOptionsFiles(MPI_Comm comm, const std::vector<std::string>&
     FILE* handle = std::fopen(file.c_str(), "r");
     PetscCheck(handle, comm, PETSC_ERR_FILE_OPEN, "-options_file %s: cannot open the file",
                file.c_str());
-    const bool nested = NamesAnotherOptionsFile(handle);
+    const std::string refused = RefusedOptionsFile(handle);
     std::fclose(handle);
-    PetscCheck(!nested, comm, PETSC_ERR_USER_INPUT,
-               "-options_file %s: names another options file (options_file inside a file is not "
-               "read; give each file with its own -options_file)",
-               file.c_str());
+    PetscCheck(refused.empty(), comm, PETSC_ERR_USER_INPUT, "-options_file %s: %s", file.c_str(),
+               refused.c_str());
     const auto ends_with = [&](const char* suffix) {
       const size_t n = std::strlen(suffix);
       return file.size() >= n && file.compare(file.size() - n, n, suffix) == 0;

@@ -200,10 +200,11 @@ std::string CheckMsh4Structure(const std::string& path) {
       for (long i = 0; i < count; ++i) {
         long dimension, tag;
         if (!(in >> dimension >> tag) || dimension < 0 || dimension > 3) return malformed;
-        // The rest of the line is one quoted name, as Gmsh writes it (PETSc's reader trusts it).
+        // The rest of the line is a blank and one quoted name, as Gmsh writes it (PETSc's reader
+        // trusts it).
         std::getline(in, line);
         const size_t first = line.find_first_not_of(" \t"), last = line.find_last_not_of(" \t\r");
-        if (first == std::string::npos || last <= first || line[first] != '"' ||
+        if (first == std::string::npos || first == 0 || last <= first || line[first] != '"' ||
             line[last] != '"' || line.find_first_of("\"$", first + 1) != last)
           return "malformed $PhysicalNames entry";
       }
