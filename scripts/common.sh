@@ -3,7 +3,7 @@
 
 UNDEX_PACKAGES=(build-essential cmake pkg-config petsc-dev libeigen3-dev libhdf5-openmpi-dev
   libopenmpi-dev openmpi-bin libgtest-dev python3 python3-numpy python3-h5py python3-matplotlib
-  python3-yaml gmsh)
+  python3-yaml gmsh clang libclang-rt-14-dev)
 
 # Open MPI refuses to run as root without these; 2-rank runs on 2 cores need oversubscription.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
