@@ -60,9 +60,11 @@ Matrix3 UpdateStressPoint(const materials::SolidMaterialParameters& material,
 // sum_K A_K int psi(F_K) dz):
 //   f_I += A_I N_I g_IJ - A_J N_J g_JI,   h_I += A_I M_I g_IJ - A_J M_J g_JI.
 // J gets the opposite of I's terms of the same pair: each pair's force is equal and opposite.
-inline void AddPairForce(double area_i, const Matrix3& resultant_i, const Matrix3& moment_i,
-                         const Vector3& g_ij, double area_j, const Matrix3& resultant_j,
-                         const Matrix3& moment_j, const Vector3& g_ji, Vector3* force,
+// (Matrix arguments by Eigen::Ref: the solver passes maps of its packed arrays without copies.)
+using MatrixView = Eigen::Ref<const Matrix3>;
+inline void AddPairForce(double area_i, const MatrixView& resultant_i, const MatrixView& moment_i,
+                         const Vector3& g_ij, double area_j, const MatrixView& resultant_j,
+                         const MatrixView& moment_j, const Vector3& g_ji, Vector3* force,
                          Vector3* director_force) {
   *force += area_i * (resultant_i * g_ij) - area_j * (resultant_j * g_ji);
   *director_force += area_i * (moment_i * g_ij) - area_j * (moment_j * g_ji);
@@ -72,7 +74,7 @@ inline void AddPairForce(double area_i, const Matrix3& resultant_i, const Matrix
 // that the two particles' mean gradient predicts, (F_I + F_J)/2 X_IJ, against the actual one
 // x_J - x_I; zero for every field quadratic in X. I gets -stiffness * (predicted - actual) (the
 // director likewise with Fn and n_J - n_I), J the opposite.
-inline Vector3 ModeControlDefect(const Matrix3& gradient_i, const Matrix3& gradient_j,
+inline Vector3 ModeControlDefect(const MatrixView& gradient_i, const MatrixView& gradient_j,
                                  const Vector3& reference_offset, const Vector3& actual_offset) {
   return 0.5 * (gradient_i + gradient_j) * reference_offset - actual_offset;
 }

@@ -94,6 +94,13 @@ PetscErrorCode SphShellSolver::Setup(MPI_Comm comm, const ShellModel& model,
   global_particles_ = model.n_particles();
   PetscCheck(global_particles_ > 0, comm, PETSC_ERR_USER_INPUT,
              "SPH shell: the structure has no particles");
+  // Each part's membrane stiffness E' t and E' t^3 (the mode control's scales).
+  part_membrane_.clear();
+  part_bending_.clear();
+  for (const ShellPart& part : parts_) {
+    part_membrane_.push_back(PlateModulus(part.material) * part.thickness);
+    part_bending_.push_back(part_membrane_.back() * part.thickness * part.thickness);
+  }
   abscissae_.resize(numerics.n_thickness_points);
   weights_.resize(numerics.n_thickness_points);
   GaussLegendre(numerics.n_thickness_points, abscissae_.data(), weights_.data());
@@ -606,8 +613,8 @@ PetscErrorCode SphShellSolver::ComputeForces(double time) {
     const Matrix3 gradient_i = MatrixAt(resultants_, base_i + 18);
     const Matrix3 director_gradient_i = MatrixAt(resultants_, base_i + 27);
     const Vector3 x = VectorAt(position_, i), n = VectorAt(director_, i);
-    const ShellPart& part_i = parts_[part_[i]];
-    const double stiffness_i = PlateModulus(part_i.material) * part_i.thickness;
+    const double stiffness_i = part_membrane_[part_[i]];
+    const double bending_i = part_bending_[part_[i]];
     Vector3 force = Vector3::Zero(), director_force = Vector3::Zero();
     Vector3 mode_force = Vector3::Zero(), mode_director_force = Vector3::Zero();
     for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k) {
@@ -618,13 +625,8 @@ PetscErrorCode SphShellSolver::ComputeForces(double time) {
                    MatrixAt(resultants_, base_j), MatrixAt(resultants_, base_j + 9), g_ji_[k],
                    &force, &director_force);
       // Zero-energy-mode control, the pair's mean membrane and bending stiffness.
-      const ShellPart& part_j = parts_[part_[j]];
-      const double stiffness_j = PlateModulus(part_j.material) * part_j.thickness;
-      const double membrane = 0.5 * (stiffness_i + stiffness_j);
-      const double bending = 0.5 *
-                             (stiffness_i * part_i.thickness * part_i.thickness +
-                              stiffness_j * part_j.thickness * part_j.thickness) /
-                             12.0;
+      const double membrane = 0.5 * (stiffness_i + part_membrane_[part_[j]]);
+      const double bending = 0.5 * (bending_i + part_bending_[part_[j]]) / 12.0;
       const double weight = mode_weight_[k];
       // The defect's part along the director is a bending mode: its stiffness is the bending
       // stiffness over the spacing squared, not the membrane stiffness.

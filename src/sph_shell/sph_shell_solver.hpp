@@ -184,6 +184,7 @@ class SphShellSolver {
   MPI_Comm comm_ = MPI_COMM_NULL;
   ShellNumerics numerics_;
   std::vector<ShellPart> parts_;
+  std::vector<double> part_membrane_, part_bending_;  // E' t and E' t^3 of each part
   std::function<double(const double*, double)> pressure_;
   double area_load_[3] = {0.0, 0.0, 0.0};
   double damping_ = 0.0;
