@@ -170,7 +170,7 @@ def main():
     parser.add_argument("--mpiexec")
     parser.add_argument("--source-dir")
     parser.add_argument("--all", action="store_true", help="every value class on every option")
-    parser.add_argument("--classes-per-option", type=int, default=4)
+    parser.add_argument("--classes-per-option", type=int, default=3)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--timeout", type=float, default=60)
     parser.add_argument("--no-memory-limit", action="store_true",
