@@ -146,6 +146,10 @@ class Msh4Numbers {
   bool binary_;
 };
 
+// The longest Physical group name read from an MSH 4.x file (PETSc's reader copies names into
+// fixed buffers; a name of a few hundred characters overran them).
+constexpr size_t kMaxGroupName = 64;
+
 // The most node tags a mesh may span (max - min + 1): readers size their arrays by it.
 constexpr std::uint64_t kMaxTagSpan = 100000000;
 
@@ -207,6 +211,9 @@ std::string CheckMsh4Structure(const std::string& path) {
         if (first == std::string::npos || first == 0 || last <= first || line[first] != '"' ||
             line[last] != '"' || line.find_first_of("\"$", first + 1) != last)
           return "malformed $PhysicalNames entry";
+        if (last - first - 1 > kMaxGroupName)
+          return "a Physical group name longer than " + std::to_string(kMaxGroupName) +
+                 " characters";
       }
     } else if (name == "Entities") {
       std::array<std::uint64_t, 4> counts;
