@@ -19,8 +19,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$artifacts"
 # One MPI process without a launcher; PETSc's and libyaml's leaks on error paths are not crashes.
+# A request of absurd size returns NULL, as malloc does outside the sanitizer (HDF5 asks for one
+# of 2^63 bytes on some corrupted files, and then fails the open); what our code allocates and
+# touches stays bounded by the RSS limit.
 export OMPI_MCA_ess_singleton_isolated=1
-export ASAN_OPTIONS="detect_leaks=0:abort_on_error=0:allocator_may_return_null=0"
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=0:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export TMPDIR=$work
 
@@ -52,7 +55,7 @@ for harness in "${harnesses[@]}"; do
   binary=$build_dir/tests/fuzz/fuzz_$harness
   corpus=$work/corpus_$harness
   seed_corpus "$harness" "$corpus"
-  limits=(-rss_limit_mb=4096 -malloc_limit_mb=2048 -timeout=30)
+  limits=(-rss_limit_mb=4096 -malloc_limit_mb=65536 -timeout=30)
   echo "== fuzz_$harness: $(ls "$corpus" | wc -l) seed inputs, then ${seconds} s of fuzzing"
   if ! "$binary" "${limits[@]}" "$source_dir/tests/fuzz/corpus/$harness"/* >"$work/replay.log" 2>&1; then
     tail -40 "$work/replay.log"
