@@ -51,20 +51,26 @@ def command(extra):
 
 
 def kill_session(proc):
-    """SIGKILL to the run's whole session (mpiexec and every rank), then reaps it."""
+    """SIGKILL to the run's whole session at once (mpiexec and every rank, found by session id:
+    a launcher may put its ranks in process groups of their own), then reaps it."""
+    members = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                if os.getsid(int(entry)) == proc.pid:
+                    members.append(int(entry))
+            except (ProcessLookupError, PermissionError):
+                pass
+    for pid in members:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
     try:
         os.killpg(proc.pid, signal.SIGKILL)
     except ProcessLookupError:
         pass
     proc.wait()
-    # Ranks that left the process group (a launcher may start them apart) are found by session.
-    for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            try:
-                if os.getsid(int(entry)) == proc.pid:
-                    os.kill(int(entry), signal.SIGKILL)
-            except (ProcessLookupError, PermissionError):
-                pass
 
 
 def run(extra, timeout=900):
