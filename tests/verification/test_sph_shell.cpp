@@ -338,7 +338,10 @@ TEST(SphShell, DISABLED_CantileverUnderEndMomentRollsIntoFullCircle) {
   const double length = 1.0, width = 0.1, t = plate.settings.thickness;
   const double bending_stiffness =
       plate.settings.material.youngs_modulus * width * t * t * t / 12.0;
-  const double angle = 2.0 * kPi, moment = angle * bending_stiffness / length;
+  const double angle = std::getenv("UNDEX_SPH_CANTILEVER_ANGLE")
+                           ? std::atof(std::getenv("UNDEX_SPH_CANTILEVER_ANGLE"))
+                           : 2.0 * kPi,
+               moment = angle * bending_stiffness / length;
   plate.model.damping = 300.0;
   undex::sph_shell::SphShellSolver solver;
   ASSERT_EQ(solver.Setup(PETSC_COMM_WORLD, plate.model, plate.numerics), 0);
@@ -360,7 +363,12 @@ TEST(SphShell, DISABLED_CantileverUnderEndMomentRollsIntoFullCircle) {
   }
   const auto& tip = solver.monitor_displacements().back();
   const double tip_x = length + tip[0], tip_z = tip[2];
-  const double error = std::hypot(tip_x, tip_z) / length;
+  const double radius = length / angle;
+  const double error =
+      std::hypot(tip_x - radius * std::sin(angle), tip_z - radius * (1.0 - std::cos(angle))) /
+      length;
+  PetscPrintf(PETSC_COMM_WORLD, "tip rotation %.4g: uz %.6g, exact %.6g\n", angle, tip_z,
+              radius * (1.0 - std::cos(angle)));
   PetscPrintf(PETSC_COMM_WORLD,
               "SPH cantilever end moment (tip rotation 2 pi): tip (%.4f, %.4f), exact (0, 0), "
               "error %.3g%% of L\n",
