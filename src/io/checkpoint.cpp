@@ -233,8 +233,9 @@ PetscErrorCode ReadCheckpoint(
   long counted = 0;
   bool negative_count = false;
   for (std::int64_t count : counts) {
+    negative_count = negative_count || count < 0 || count > n_particles - counted;
+    if (negative_count) break;  // (a bad count must not overflow the sum)
     counted += (long)count;
-    negative_count = negative_count || count < 0;
   }
   PetscCheck(!negative_count && counted == n_particles, comm, PETSC_ERR_FILE_UNEXPECTED,
              "cannot read checkpoint %s: rank_counts add up to %ld, n_particles is %ld", file_name,
