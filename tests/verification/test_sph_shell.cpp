@@ -333,7 +333,9 @@ TEST(SphShell, DISABLED_CantileverUnderEndMomentRollsIntoFullCircle) {
                           : "20,4") +
           " -shell_part_plate_thickness 0.05 "
           "-material_steel_model elastic -material_steel_nu 0 -shell_monitor_point 1,0,0 "
-          "-shell_bc_edge_xmin clamped -shell_bc_edge_ymin uy,rx,rz -shell_bc_edge_ymax uy,rx,rz",
+          "-shell_bc_edge_xmin clamped -shell_bc_edge_ymin uy,rx,rz -shell_bc_edge_ymax uy,rx,rz " +
+          std::string(
+              std::getenv("UNDEX_SPH_SHELL_OPTIONS") ? std::getenv("UNDEX_SPH_SHELL_OPTIONS") : ""),
       &plate);
   const double length = 1.0, width = 0.1, t = plate.settings.thickness;
   const double bending_stiffness =
