@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -153,6 +154,35 @@ constexpr size_t kMaxGroupName = 64;
 // The most node tags a mesh may span (max - min + 1): readers size their arrays by it.
 constexpr std::uint64_t kMaxTagSpan = 100000000;
 
+// True for a $PhysicalNames entry as Gmsh writes it: a dimension 0..3, a blank, an integer tag,
+// a blank, one quoted name of at most kMaxGroupName characters without '"' or '$', nothing after.
+bool PhysicalNameEntry(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  size_t at = 0;
+  const auto blanks = [&] {
+    const size_t start = at;
+    while (at < line.size() && (line[at] == ' ' || line[at] == '\t')) ++at;
+    return at > start;
+  };
+  const auto digits = [&] {
+    const size_t start = at;
+    while (at < line.size() && std::isdigit((unsigned char)line[at])) ++at;
+    return at > start && at - start < 10;
+  };
+  blanks();
+  if (at >= line.size() || line[at] < '0' || line[at] > '3') return false;
+  ++at;
+  if (!blanks()) return false;
+  if (at < line.size() && line[at] == '-') ++at;
+  if (!digits() || !blanks() || at >= line.size() || line[at] != '"') return false;
+  const size_t close = line.find_first_of("\"$", at + 1);
+  if (close == std::string::npos || line[close] != '"' || close - at - 1 > kMaxGroupName)
+    return false;
+  at = close + 1;
+  blanks();
+  return at == line.size();
+}
+
 // Checks an MSH 4.x file's structure before PETSc's reader sees it: the sections it reads, in
 // order, each count within the file's size, every entity a node or element block names declared
 // in $Entities, node and element tags within the header's range, every element's nodes present,
@@ -201,19 +231,11 @@ std::string CheckMsh4Structure(const std::string& path) {
     } else if (name == "PhysicalNames") {
       long count;
       if (!(in >> count) || count < 0 || (std::uint64_t)count > file_size) return malformed;
+      std::getline(in, line);  // the rest of the count's line
       for (long i = 0; i < count; ++i) {
-        long dimension, tag;
-        if (!(in >> dimension >> tag) || dimension < 0 || dimension > 3) return malformed;
-        // The rest of the line is a blank and one quoted name, as Gmsh writes it (PETSc's reader
-        // trusts it).
-        std::getline(in, line);
-        const size_t first = line.find_first_not_of(" \t"), last = line.find_last_not_of(" \t\r");
-        if (first == std::string::npos || first == 0 || last <= first || line[first] != '"' ||
-            line[last] != '"' || line.find_first_of("\"$", first + 1) != last)
+        // "dim tag "name"", as Gmsh writes it, and nothing else (PETSc's reader trusts it).
+        if (!std::getline(in, line) || !PhysicalNameEntry(line))
           return "malformed $PhysicalNames entry";
-        if (last - first - 1 > kMaxGroupName)
-          return "a Physical group name longer than " + std::to_string(kMaxGroupName) +
-                 " characters";
       }
     } else if (name == "Entities") {
       std::array<std::uint64_t, 4> counts;

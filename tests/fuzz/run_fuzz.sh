@@ -62,11 +62,18 @@ for harness in "${harnesses[@]}"; do
     status=1
     continue
   fi
-  if ! "$binary" "${limits[@]}" -max_total_time="$seconds" -seed=1 -print_final_stats=1 \
-    -artifact_prefix="$artifacts/${harness}_" "$corpus" >"$work/fuzz.log" 2>&1; then
+  # PETSc's YAML reader leaks its parser on every malformed file (about 70 kB): the options-file
+  # harness runs in libFuzzer's fork mode, in child processes that are replaced as they grow.
+  mode=()
+  [ "$harness" = options_file ] && mode=(-fork=1 -ignore_ooms=1)
+  if ! "$binary" "${limits[@]}" "${mode[@]}" -max_total_time="$seconds" -seed=1 \
+    -print_final_stats=1 -artifact_prefix="$artifacts/${harness}_" "$corpus" \
+    >"$work/fuzz.log" 2>&1; then
     grep -v '^#' "$work/fuzz.log" | tail -40
     status=1
   fi
-  grep -E '^(#[0-9]+ *DONE|stat::number_of_executed_units)' "$work/fuzz.log" || true
+  # (fork mode reports its executions on its progress lines: "#N: cov: ... exec/s ...")
+  grep -E '^stat::number_of_executed_units' "$work/fuzz.log" ||
+    grep -E '^#[0-9]+: ' "$work/fuzz.log" | tail -1 || true
 done
 exit $status
