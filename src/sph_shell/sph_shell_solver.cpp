@@ -26,9 +26,6 @@ constexpr int kBondDoubles = 5;
 Eigen::Map<Matrix3> MatrixAt(std::vector<double>& data, std::size_t offset) {
   return Eigen::Map<Matrix3>(&data[offset]);
 }
-Eigen::Map<const Matrix3> MatrixAt(const std::vector<double>& data, std::size_t offset) {
-  return Eigen::Map<const Matrix3>(&data[offset]);
-}
 Eigen::Map<Vector3> VectorAt(std::vector<double>& data, std::size_t particle) {
   return Eigen::Map<Vector3>(&data[3 * particle]);
 }
@@ -152,6 +149,11 @@ PetscErrorCode SphShellSolver::Setup(MPI_Comm comm, const ShellModel& model,
   PetscCheck(numerics.fixed_dt <= stable_dt_, comm_, PETSC_ERR_USER_INPUT,
              "-sph_shell_dt = %g is not allowed: above the stable limit %g s", numerics.fixed_dt,
              stable_dt_);
+  PetscCheck(numerics.fixed_dt == 0.0 || numerics.fixed_dt >= 1e-6 * stable_dt_, comm_,
+             PETSC_ERR_USER_INPUT,
+             "-sph_shell_dt = %g is not allowed: below 1e-6 of the stable step %g s (a run would "
+             "take millions of steps per stable step)",
+             numerics.fixed_dt, stable_dt_);
   dt_ = numerics.fixed_dt > 0.0 ? numerics.fixed_dt : stable_dt_;
 
   // State: the reference configuration; stresses zero; the initial velocity (held by the

@@ -25,6 +25,8 @@ import tempfile
 SCENE_BASES = {
     "shock_tube": ["-shock_tube_n_left", "20"],
     "shell": ["-shell_plate_cells", "4,4"],
+    # the shell scene with the SPH shell (-scene shell -cpl_structure sph)
+    "shell_sph": ["-cpl_structure", "sph", "-shell_plate_cells", "4,4"],
     "blast": ["-blast_n", "6", "-blast_dim", "2"],
     "periodic_box": ["-box_n", "4", "-box_dim", "2"],
     "free_field": ["-scene_dim", "1", "-charge_shape", "slab", "-charge_radius", "0.01",
@@ -35,7 +37,9 @@ SCENE_BASES = {
 }
 COMMON = ["-max_steps", "3", "-progress_interval", "1000"]
 # The cheapest scene first: an option is fuzzed in the first scene that reads it.
-SCENE_ORDER = ["shock_tube", "shell", "blast", "periodic_box", "free_field", "plate_wave",
+# Pseudo-scenes: the scene they run.
+SCENE_NAMES = {"shell_sph": "shell"}
+SCENE_ORDER = ["shock_tube", "shell", "shell_sph", "blast", "periodic_box", "free_field", "plate_wave",
                "plate_charge"]
 # Help blocks that are not the program's options, or are testing aids that kill the process.
 SKIPPED_BLOCKS = ("Testing aids",)
@@ -69,6 +73,8 @@ def parse_help(text):
 def scene_hint(block):
     """The scene a help block names, if any (e.g. 'Water domain (free_field scene)')."""
     lowered = block.lower()
+    if "sph shell" in lowered:
+        return "shell_sph"
     for scene in sorted(SCENE_BASES, key=len, reverse=True):
         if scene in lowered or scene.replace("_", " ") in lowered:
             return scene
@@ -88,7 +94,8 @@ def command_for(undex, scene, option, value, output_dir):
     if option in base:  # the fuzzed option replaces the base's setting
         at = base.index(option)
         del base[at:at + 2]
-    arguments = ["-scene", scene] + base + COMMON + ["-output_dir", output_dir]
+    arguments = ["-scene", SCENE_NAMES.get(scene, scene)] + base + COMMON + ["-output_dir",
+                                                                           output_dir]
     if option in arguments:
         at = arguments.index(option)
         del arguments[at:at + 2]
