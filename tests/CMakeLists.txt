@@ -40,6 +40,8 @@ endif()
 # Driver tests: each line of tests/cli/*.cases is "name | expected message regex | arguments";
 # the case passes when undex exits with status 1 and prints exactly one error line matching it.
 file(GLOB case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cases)
+# An edited case file re-runs the configuration (its lines are the tests' commands).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${case_files})
 foreach(case_file ${case_files})
   get_filename_component(group ${case_file} NAME_WE)
   file(STRINGS ${case_file} lines REGEX "^[^#].*\\|.*\\|")
