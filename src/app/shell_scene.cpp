@@ -49,9 +49,27 @@ PetscErrorCode ShellSceneOptionsHelp(MPI_Comm comm) {
 
 namespace {
 
+// What a structure run alone answers the run loop the same way whichever shell it steps: no
+// particles (its state is its solver's checkpoint group), nothing to start, 5 ms by default.
+class StructureAloneRun : public SceneRun {
+ public:
+  double default_end_time() const override { return 5e-3; }
+  PetscErrorCode Start() override { return 0; }
+  PetscErrorCode Restore(sph::Particles particles, const io::CheckpointState& state) override {
+    (void)particles, (void)state;  // the solver's state is its checkpoint group
+    return 0;
+  }
+  void CheckpointState(io::CheckpointState* state) const override { (void)state; }
+  const sph::Particles& checkpoint_particles() const override { return no_particles_; }
+  const sph::Particles* frame_particles() const override { return nullptr; }
+
+ private:
+  sph::Particles no_particles_;
+};
+
 // The shell alone as the run loop steps it: an explicit analysis step by step, a static or an
 // implicit one solved to the end time in one step.
-class ShellRun : public SceneRun {
+class ShellRun : public StructureAloneRun {
  public:
   explicit ShellRun(MPI_Comm comm) : comm_(comm) {}
 
@@ -67,12 +85,6 @@ class ShellRun : public SceneRun {
     PetscFunctionReturn(0);
   }
 
-  double default_end_time() const override { return 5e-3; }
-  PetscErrorCode Start() override { return 0; }
-  PetscErrorCode Restore(sph::Particles particles, const io::CheckpointState& state) override {
-    (void)particles, (void)state;  // the solver's state is the group /shell
-    return 0;
-  }
   bool WriteCheckpointGroups(hid_t file) const override {
     bool good = false;
     return solver_.WriteCheckpoint(file, &good) == 0 && good;
@@ -80,15 +92,12 @@ class ShellRun : public SceneRun {
   PetscErrorCode ReadCheckpointGroups(hid_t file, const std::string& path) override {
     return solver_.ReadCheckpoint(file, path);
   }
-  void CheckpointState(io::CheckpointState* state) const override { (void)state; }
-  const sph::Particles& checkpoint_particles() const override { return no_particles_; }
   bool checkpoints() const override { return explicit_analysis(); }
 
   void SetFieldGrids(io::FieldWriter* fields) override {
     fields->SetCompanionGrid(fem::ShellFieldGrid(solver_, [this] { return solver_.time(); }));
     fields->OmitParticles();
   }
-  const sph::Particles* frame_particles() const override { return nullptr; }
 
   double time() const override { return solver_.time(); }
   long step_count() const override { return static_cast<long>(solver_.steps()); }
@@ -118,7 +127,6 @@ class ShellRun : public SceneRun {
   MPI_Comm comm_;
   fem::ShellSettings settings_;
   fem::ShellSolver solver_;
-  sph::Particles no_particles_;
 };
 
 PetscErrorCode ShellRun::Summarise(const std::string& dir, double end_time, io::Json* summary) {
@@ -166,7 +174,7 @@ PetscErrorCode ShellRun::Summarise(const std::string& dir, double end_time, io::
 }
 
 // The SPH shell alone (-cpl_structure sph): explicit steps to each target.
-class SphShellRun : public SceneRun {
+class SphShellRun : public StructureAloneRun {
  public:
   explicit SphShellRun(MPI_Comm comm) : comm_(comm) {}
 
@@ -179,12 +187,6 @@ class SphShellRun : public SceneRun {
     PetscFunctionReturn(0);
   }
 
-  double default_end_time() const override { return 5e-3; }
-  PetscErrorCode Start() override { return 0; }
-  PetscErrorCode Restore(sph::Particles particles, const io::CheckpointState& state) override {
-    (void)particles, (void)state;  // the solver's state is the group /sph_shell
-    return 0;
-  }
   bool WriteCheckpointGroups(hid_t file) const override {
     bool good = false;
     return solver_.WriteCheckpoint(file, &good) == 0 && good;
@@ -192,15 +194,12 @@ class SphShellRun : public SceneRun {
   PetscErrorCode ReadCheckpointGroups(hid_t file, const std::string& path) override {
     return solver_.ReadCheckpoint(file, path);
   }
-  void CheckpointState(io::CheckpointState* state) const override { (void)state; }
-  const sph::Particles& checkpoint_particles() const override { return no_particles_; }
 
   void SetFieldGrids(io::FieldWriter* fields) override {
     fields->SetCompanionGrid(
         sph_shell::ShellParticlesFieldGrid(solver_, [this] { return solver_.time(); }));
     fields->OmitParticles();
   }
-  const sph::Particles* frame_particles() const override { return nullptr; }
 
   double time() const override { return solver_.time(); }
   long step_count() const override { return solver_.steps(); }
@@ -318,7 +317,6 @@ class SphShellRun : public SceneRun {
   sph_shell::ShellNumerics numerics_;
   sph_shell::ShellModel model_;
   sph_shell::SphShellSolver solver_;
-  sph::Particles no_particles_;
 };
 
 }  // namespace
