@@ -239,6 +239,7 @@ class FluidRun : public SceneRun {
       structure_ = std::make_unique<SceneStructure>();
       PetscCall(structure_->Setup(comm_, &scene_, solver_, &materials_));
       if (structure_->wetted_on_both_sides()) solver_.SetWallsWettedOnBothSides();
+      solver_.SetWallPairsAlongNormal(structure_->wall_pairs_along_normal());
     }
     progress_.probes.Resize(probes_.size());
     PetscFunctionReturn(0);
@@ -282,10 +283,8 @@ class FluidRun : public SceneRun {
 
   void SetFieldGrids(io::FieldWriter* fields) override {
     // The shell mesh in the same frames of fields.h5 (/shell/frame_N) and fields.xmf.
-    if (structure_) {
-      fields->SetCompanionGrid(
-          fem::ShellFieldGrid(structure_->shell(), [this] { return solver_.time(); }));
-    }
+    if (structure_)
+      fields->SetCompanionGrid(structure_->FieldGrid([this] { return solver_.time(); }));
   }
   const sph::Particles* frame_particles() const override { return &solver_.particles(); }
   void PrepareOutput() override {

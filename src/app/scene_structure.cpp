@@ -7,18 +7,22 @@
 #include <limits>
 
 #include "analytic/taylor_plate.hpp"
+#include "app/sph_shell_model.hpp"
 #include "core/all_gather.hpp"
 #include "fem/hole_figures.hpp"
 #include "fem/shell_output.hpp"
 #include "io/hdf5_io.hpp"
 #include "sph/kernels.hpp"
+#include "sph_shell/shell_particle_output.hpp"
 
 namespace undex {
 
 PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options) {
   static const char* const kWallAccelerationNames[] = {"auto", "extrapolated", "lagged"};
+  static const char* const kPairForceNames[] = {"auto", "centres", "normal"};
   PetscInt model = static_cast<PetscInt>(options->model);
   PetscInt wall_acceleration = static_cast<PetscInt>(options->wall_acceleration);
+  PetscInt pair_force = static_cast<PetscInt>(options->pair_force);
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "cpl_", "Fluid-structure coupling", nullptr);
   PetscCall(PetscOptionsEList("-structure",
@@ -39,12 +43,16 @@ PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options) {
                               nullptr, kWallAccelerationNames, 3,
                               kWallAccelerationNames[wall_acceleration], &wall_acceleration,
                               nullptr));
+  PetscCall(PetscOptionsEList("-pair_force",
+                              "The fluid-wall pair force: along the line of centres (the fluid's "
+                              "pair terms) or along the wall's normal (normal flux; auto: normal "
+                              "for the SPH shell, centres for the FEM shell and the rigid wall)",
+                              nullptr, kPairForceNames, 3, kPairForceNames[pair_force], &pair_force,
+                              nullptr));
   PetscOptionsEnd();
   options->model = static_cast<StructureModel>(model);
-  PetscCheck(options->model != StructureModel::kSph, comm, PETSC_ERR_USER_INPUT,
-             "-cpl_structure sph: the SPH shell runs alone (-scene shell) in this version; its "
-             "normal-flux coupling to the fluid is not built yet (use fem or rigid)");
   options->wall_acceleration = static_cast<WallAcceleration>(wall_acceleration);
+  options->pair_force = static_cast<WallPairForce>(pair_force);
   PetscCheck(options->subcycle >= 1 && options->subcycle <= 1000, comm, PETSC_ERR_USER_INPUT,
              "-cpl_subcycle = %d is not allowed: must be in 1..1000", (int)options->subcycle);
   PetscCheck(options->layers >= 0 && options->layers <= 10, comm, PETSC_ERR_USER_INPUT,
@@ -60,7 +68,13 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
   comm_ = comm;
   const FluidScene::StructureReference& reference = *scene->structure;
   PetscCall(ReadCouplingOptions(comm, &options_));
-  PetscCall(fem::ReadShellSettings(comm, &settings_, materials));
+  const bool sph = options_.model == StructureModel::kSph;
+  if (sph) {
+    PetscCall(fem::ReadShellStructure(comm, &settings_, materials));
+    PetscCall(ReadSphShellNumerics(comm, settings_, &sph_numerics_));
+  } else {
+    PetscCall(fem::ReadShellSettings(comm, &settings_, materials));
+  }
   // The scene places the plate: its geometry options would be ignored.
   std::vector<const char*> placed = {"-shell_plate_size", "-shell_plate_origin",
                                      "-shell_plate_axis_u", "-shell_plate_axis_v",
@@ -77,7 +91,7 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
                "and monitor point follow the scene's fluid)",
                option, scene->name.c_str());
   }
-  PetscCheck(settings_.analysis == fem::ShellAnalysis::kExplicit, comm, PETSC_ERR_USER_INPUT,
+  PetscCheck(sph || settings_.analysis == fem::ShellAnalysis::kExplicit, comm, PETSC_ERR_USER_INPUT,
              "-fem_analysis is not allowed to be static or implicit in scene '%s': the coupled "
              "step is explicit",
              scene->name.c_str());
@@ -97,6 +111,10 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
   for (int k = 0; k < 2; ++k)
     if (reference.plate.cells[k] <= 0) settings_.plate.cells[k] = cells[k];
   settings_.plate.triangles = settings_.plate.triangles || reference.plate.triangles;
+  // A scene's one-cell plate (a piston) is two cells across for the SPH shell, which needs 3
+  // particles across for its gradients.
+  for (int k = 0; k < 2 && sph; ++k)
+    if (reference.plate.cells[k] == 1) settings_.plate.cells[k] = 2;
   const double* u = settings_.plate.axis_u;
   const double* v = settings_.plate.axis_v;
   const double e3[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
@@ -117,12 +135,23 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
   fixed.insert(fixed.end(), settings_.fixed_dofs.begin(), settings_.fixed_dofs.end());
   settings_.fixed_dofs = fixed;
   area_ = settings_.plate.size[0] * settings_.plate.size[1];
-  PetscCall(shell_.Setup(comm, settings_));
-  shell_.StartWithHalfKick();
+  if (sph) {
+    // The SPH shell: its particles at the mesh's vertices; its first kick is a half kick.
+    PetscCall(BuildSphShellModel(comm, settings_, &sph_model_));
+    PetscCall(sph_.Setup(comm, sph_model_, sph_numerics_));
+    PetscCall(sph_coupled_.Setup(comm, sph_model_, &sph_));
+    coupled_ = &sph_coupled_;
+  } else {
+    PetscCall(shell_.Setup(comm, settings_));
+    shell_.StartWithHalfKick();
+    fem_coupled_ = std::make_unique<coupling::FemCoupledShell>(&shell_);
+    coupled_ = fem_coupled_.get();
+  }
   {
     std::vector<PetscInt> vertices;
     std::vector<double> reference_corners, thickness;
-    PetscCall(shell_.CellCorners(&vertices, &reference_corners, &thickness));
+    PetscCall(coupled_->CellCorners(&vertices, &reference_corners, &thickness));
+    local_cells_ = static_cast<long>(thickness.size());
     cell_area_.assign(thickness.size(), 0.0);
     cell_normal_.assign(thickness.size(), {0.0, 0.0, 0.0});
     for (std::size_t cell = 0; cell < thickness.size(); ++cell) {
@@ -161,7 +190,7 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
   long long largest = -1, global_largest = -1;
   for (std::int64_t id : scene->particles.id) largest = std::max<long long>(largest, id);
   PetscCallMPI(MPI_Allreduce(&largest, &global_largest, 1, MPI_LONG_LONG, MPI_MAX, comm));
-  PetscCall(glue_.Create(comm, shell_, glue, global_largest + 1, &scene->particles));
+  PetscCall(glue_.Create(comm, *coupled_, glue, global_largest + 1, &scene->particles));
   PetscFunctionReturn(0);
 }
 
@@ -174,7 +203,7 @@ PetscErrorCode SceneStructure::CheckMeshOnPlate(MPI_Comm comm, const FluidScene&
   std::vector<PetscInt> vertices;
   std::vector<double> corners, thickness;
   PetscFunctionBeginUser;
-  PetscCall(shell_.CellCorners(&vertices, &corners, &thickness));
+  PetscCall(coupled_->CellCorners(&vertices, &corners, &thickness));
   const FluidScene::StructureReference& reference = *scene.structure;
   const double tolerance = 1e-3 * scene.spacing;
   const sph::DomainSpec& domain = scene.domain;
@@ -257,9 +286,9 @@ PetscErrorCode SceneStructure::MeshArea(double* area) const {
 
 PetscErrorCode SceneStructure::Attach(sph::FluidSolver* fluid, bool restarted) {
   PetscFunctionBeginUser;
-  if (options_.model == StructureModel::kFem) {
+  if (moving()) {
     fluid->SetStructureStep([this, fluid](double dt) -> PetscErrorCode {
-      return glue_.Step(dt, options_.subcycle, fluid, &shell_);
+      return glue_.Step(dt, options_.subcycle, fluid, coupled_);
     });
   }
   if (restarted) PetscFunctionReturn(0);  // (the history came with the checkpoint)
@@ -276,7 +305,24 @@ PetscErrorCode SceneStructure::Attach(sph::FluidSolver* fluid, bool restarted) {
 
 double SceneStructure::MaxStep() const {
   if (options_.model == StructureModel::kRigid) return std::numeric_limits<double>::infinity();
-  return static_cast<double>(options_.subcycle) * shell_.time_step();
+  const double step =
+      options_.model == StructureModel::kSph ? sph_.time_step() : shell_.time_step();
+  return static_cast<double>(options_.subcycle) * step;
+}
+
+bool SceneStructure::wall_pairs_along_normal() const {
+  return options_.pair_force == WallPairForce::kNormal ||
+         (options_.pair_force == WallPairForce::kAuto && options_.model == StructureModel::kSph);
+}
+
+double SceneStructure::structure_mass() const {
+  return options_.model == StructureModel::kSph ? sph_.total_mass() : shell_.total_mass();
+}
+
+io::FieldWriter::CompanionGrid SceneStructure::FieldGrid(std::function<double()> time) const {
+  if (options_.model == StructureModel::kSph)
+    return sph_shell::ShellParticlesFieldGrid(sph_, std::move(time));
+  return fem::ShellFieldGrid(shell_, std::move(time));
 }
 
 PetscErrorCode SceneStructure::InterfaceForce(const sph::FluidSolver& fluid,
@@ -300,6 +346,7 @@ PetscErrorCode SceneStructure::StructureSums(const sph::FluidSolver& fluid,
   PetscCall(InterfaceForce(fluid, force));
   *shell_momentum = {0.0, 0.0, 0.0};
   if (options_.model == StructureModel::kFem) PetscCall(shell_.Momentum(shell_momentum));
+  if (options_.model == StructureModel::kSph) PetscCall(sph_.Momentum(shell_momentum));
   PetscFunctionReturn(0);
 }
 
@@ -317,14 +364,19 @@ PetscErrorCode SceneStructure::Balance(const sph::FluidSolver& fluid,
   // behind (Record pairs them with the fluid's energy of that time).
   *energy = budget.total_energy() + lost.total_energy() + fluid.interface_compression_work();
   if (structure_energy) *structure_energy = 0.0;
-  if (options_.model == StructureModel::kFem) {
+  if (moving()) {
     // The shell's momentum at the fluid's time t^(n+1): M v^(n+1/2) + (dt/2) F^(n+1), the half
     // kick the leapfrog gives next (docs/theory/coupling.md, "Conservation").
     for (int d = 0; d < 3; ++d)
-      (*momentum)[d] += shell_momentum[d] + 0.5 * shell_.last_step_dt() * force[d];
+      (*momentum)[d] += shell_momentum[d] + 0.5 * coupled_->last_step_dt() * force[d];
+  }
+  if (structure_energy && options_.model == StructureModel::kFem) {
     const fem::ShellEnergies& shell = shell_.energies();
-    if (structure_energy)
-      *structure_energy = shell.kinetic + shell.internal + shell.hourglass + shell.damped;
+    *structure_energy = shell.kinetic + shell.internal + shell.hourglass + shell.damped;
+  }
+  if (structure_energy && options_.model == StructureModel::kSph) {
+    const sph_shell::ShellEnergies& shell = sph_.energies();
+    *structure_energy = shell.kinetic + shell.internal + shell.mode_control + shell.damped;
   }
   PetscFunctionReturn(0);
 }
@@ -336,16 +388,19 @@ PetscErrorCode SceneStructure::Record(const sph::FluidSolver& fluid) {
   std::array<double, 3> shell_momentum;
   PetscCall(StructureSums(fluid, &force, &shell_momentum));
   double mean_velocity = 0.0, monitor = 0.0, time = fluid.time();
-  if (options_.model == StructureModel::kFem) {
-    mean_velocity = shell_momentum[2] / shell_.total_mass();
+  if (moving()) {
+    mean_velocity = shell_momentum[2] / structure_mass();
     // The shell's velocity is v^(n+1/2): recorded at the half step.
-    time -= 0.5 * shell_.last_step_dt();
-    if (!shell_.monitor_displacements().empty()) monitor = shell_.monitor_displacements().back()[2];
+    time -= 0.5 * coupled_->last_step_dt();
+    const std::vector<std::array<double, 3>>& history = options_.model == StructureModel::kSph
+                                                            ? sph_.monitor_displacements()
+                                                            : shell_.monitor_displacements();
+    if (!history.empty()) monitor = history.back()[2];
   }
   largest_crossed_ = std::max(largest_crossed_, fluid.crossed_wall());
-  if (options_.model == StructureModel::kFem && !(first_erosion_time_ < 1e300)) {
+  if (moving() && !(first_erosion_time_ < 1e300)) {
     int eroded_here = 0, eroded = 0;
-    for (char flag : shell_.eroded_cells()) eroded_here |= flag ? 1 : 0;
+    for (char flag : coupled_->eroded_cells()) eroded_here |= flag ? 1 : 0;
     PetscCallMPI(MPI_Allreduce(&eroded_here, &eroded, 1, MPI_INT, MPI_MAX, comm_));
     if (eroded) first_erosion_time_ = fluid.time();
   }
@@ -356,12 +411,15 @@ PetscErrorCode SceneStructure::Record(const sph::FluidSolver& fluid) {
   double structure_energy = 0.0;
   PetscCall(Balance(fluid, force, shell_momentum, &momentum, &energy, &structure_energy));
   momentum_z_.push_back(momentum[2]);
-  // The energy of the coupled system at the shell's committed time, the fluid's last step.
-  energy_.push_back(last_fluid_energy_ + structure_energy);
-  fluid_energy_.push_back(last_fluid_energy_);
+  // The energy of the coupled system at the shell's committed time: the FEM shell's energies are
+  // those of the fluid's last step (t^n), the SPH shell's those of the step's end (t^(n+1), its
+  // kinetic energy at the velocity the next kick starts from).
+  const double fluid_energy = options_.model == StructureModel::kSph ? energy : last_fluid_energy_;
+  energy_.push_back(fluid_energy + structure_energy);
+  fluid_energy_.push_back(fluid_energy);
   structure_energy_.push_back(structure_energy);
   last_fluid_energy_ = energy;
-  if (options_.model == StructureModel::kFem) {
+  if (moving()) {
     largest_momentum_error_ =
         std::max(largest_momentum_error_, std::abs(momentum[2] - initial_momentum_[2]));
   }
@@ -381,10 +439,11 @@ constexpr const char* kScalarNames[] = {
 
 bool SceneStructure::WriteCheckpoint(hid_t file) const {
   bool good = true;
-  if (options_.model == StructureModel::kFem) {
-    if (shell_.WriteCheckpoint(file, &good) != 0) good = false;
-    good = glue_.WriteState(file) && good;
-  }
+  if (options_.model == StructureModel::kFem && shell_.WriteCheckpoint(file, &good) != 0)
+    good = false;
+  if (options_.model == StructureModel::kSph && sph_.WriteCheckpoint(file, &good) != 0)
+    good = false;
+  if (moving()) good = glue_.WriteState(file) && good;
   int rank = 0;
   MPI_Comm_rank(comm_, &rank);
   const std::vector<double>* columns[kHistoryColumns] = {
@@ -412,10 +471,12 @@ bool SceneStructure::WriteCheckpoint(hid_t file) const {
 
 PetscErrorCode SceneStructure::ReadCheckpoint(hid_t file, const std::string& path) {
   PetscFunctionBeginUser;
-  if (options_.model == StructureModel::kFem) {
-    PetscCall(shell_.ReadCheckpoint(file, path));
-    PetscCall(glue_.ReadState(file, path));
+  if (options_.model == StructureModel::kFem) PetscCall(shell_.ReadCheckpoint(file, path));
+  if (options_.model == StructureModel::kSph) {
+    PetscCall(sph_.ReadCheckpoint(file, path));
+    PetscCall(sph_coupled_.UpdateOpenCells());
   }
+  if (moving()) PetscCall(glue_.ReadState(file, path));
   io::Hdf5Id group(H5Gopen2(file, "structure", H5P_DEFAULT));
   std::vector<hsize_t> dims;
   bool same_type = false;
@@ -491,8 +552,8 @@ PetscErrorCode SceneStructure::GatherPlaneCells(std::vector<double>* cell_data) 
   std::vector<PetscInt> vertices;
   std::vector<double> corners, thickness, local;
   PetscFunctionBeginUser;
-  PetscCall(shell_.CellCorners(&vertices, &corners, &thickness));
-  const std::vector<char>& eroded = shell_.eroded_cells();
+  PetscCall(coupled_->CellCorners(&vertices, &corners, &thickness));
+  const std::vector<char>& eroded = coupled_->eroded_cells();
   for (std::size_t cell = 0; cell < thickness.size(); ++cell) {
     for (int i = 0; i < 4; ++i) {
       const double* x = &corners[12 * cell + 3 * i];
@@ -507,6 +568,23 @@ PetscErrorCode SceneStructure::GatherPlaneCells(std::vector<double>* cell_data) 
     local.push_back(eroded[cell] ? 1.0 : 0.0);
   }
   PetscCall(AllGatherConcatenated(comm_, local, cell_data));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SceneStructure::SphFractureFigures(io::Json* structure, long* n_failed,
+                                                  double* hole_area) const {
+  long broken = 0;
+  double crack_length = 0.0;
+  PetscFunctionBeginUser;
+  PetscCall(sph_.BrokenBonds(&broken, &crack_length));
+  PetscCall(SphShellFailedParticles(sph_, sph_model_, nullptr, n_failed, hole_area));
+  const double* where = sph_.first_break_position();
+  structure->Set("broken_bonds", broken)
+      .Set("crack_length", symmetry_factor_ * crack_length)
+      .Set("failed_particles", *n_failed)
+      .Set("first_break_time",
+           sph_.first_break_time() >= 0.0 ? io::Json(sph_.first_break_time()) : io::Json())
+      .Set("first_break_position", io::Json::ArrayOf({where[0], where[1], where[2]}));
   PetscFunctionReturn(0);
 }
 
@@ -533,13 +611,16 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
     std::fclose(file);
   }
   const bool fem = options_.model == StructureModel::kFem;
+  const bool sph = options_.model == StructureModel::kSph;
+  long global_cells = local_cells_;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &global_cells, 1, MPI_LONG, MPI_SUM, comm_));
   const auto peak = std::max_element(mean_velocity_z_.begin(), mean_velocity_z_.end());
   const std::size_t peak_index = static_cast<std::size_t>(peak - mean_velocity_z_.begin());
   const double peak_force = *std::max_element(force_z_.begin(), force_z_.end());
   io::Json structure = io::Json::Object();
   structure.Set("model", kStructureModelNames[static_cast<int>(options_.model)])
       .Set("interface_particles", glue_.n_global())
-      .Set("cells", static_cast<long>(shell_.global_cells()))
+      .Set("cells", global_cells)
       .Set("wetted_area", area_)
       .Set("peak_wall_pressure", peak_force / area_)
       .Set("star_forest_builds", glue_.n_star_forest_builds());
@@ -549,17 +630,18 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, seconds, 2, MPI_DOUBLE, MPI_MAX, comm_));
     structure.Set("star_forest_build_seconds", seconds[0]).Set("glue_update_seconds", seconds[1]);
   }
-  if (fem) {
-    PetscCall(fem::ShellFiguresJson(shell_, &structure));
+  if (fem) PetscCall(fem::ShellFiguresJson(shell_, &structure));
+  if (sph) PetscCall(sph_shell::ShellParticlesFiguresJson(sph_, &structure));
+  if (moving()) {
     structure.Set("peak_mean_velocity_z", *peak)
         .Set("time_of_peak_mean_velocity", times_[peak_index]);
   }
-  if (fem) {
-    // The hole: the eroded cells' reference area, in the whole plate (2^n times the modelled
-    // part), and its equivalent radius sqrt(A / pi).
+  if (moving()) {
+    // The hole: the eroded cells' reference area (the SPH shell: its failed particles'), in the
+    // whole plate (2^n times the modelled part), and its equivalent radius sqrt(A / pi).
     double eroded_area = 0.0;
     long eroded_cells = 0;
-    const std::vector<char>& eroded = shell_.eroded_cells();
+    const std::vector<char>& eroded = coupled_->eroded_cells();
     for (std::size_t cell = 0; cell < eroded.size(); ++cell) {
       if (!eroded[cell]) continue;
       eroded_area += cell_area_[cell];
@@ -574,7 +656,22 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
       if (times_[k] <= first_erosion_time_)
         largest_deflection = std::max(largest_deflection, std::abs(monitor_z_[k]));
     double intact_deflection = 0.0;
-    {
+    long n_failed = 0;
+    double failed_area = 0.0;
+    if (sph) {
+      // (the largest displacement along the plate's normal of a particle that has not failed)
+      PetscCall(SphFractureFigures(&structure, &n_failed, &failed_area));
+      const double* u = settings_.plate.axis_u;
+      const double* v = settings_.plate.axis_v;
+      const sph_shell::Vector3 e3(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                                  u[0] * v[1] - u[1] * v[0]);
+      const std::vector<char> failed = sph_.OwnedFailed();
+      for (long i = 0; i < sph_.owned_particles(); ++i)
+        if (!failed[i])
+          intact_deflection = std::max(
+              intact_deflection, std::abs((sph_.position(i) - sph_.reference_position(i)).dot(e3)));
+      PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &intact_deflection, 1, MPI_DOUBLE, MPI_MAX, comm_));
+    } else {
       std::vector<double> corners, velocities, plastic, damage, flags, resultants;
       std::vector<PetscInt> vertices;
       std::vector<double> reference, thickness;
@@ -595,17 +692,28 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
       }
       PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &intact_deflection, 1, MPI_DOUBLE, MPI_MAX, comm_));
     }
-    double max_plastic_strain = 0.0;
-    PetscCall(shell_.MaxPlasticStrain(&max_plastic_strain));
-    const double hole_area = symmetry_factor_ * eroded_area;
+    double max_plastic_strain = 0.0, max_damage = 0.0;
+    if (fem) PetscCall(shell_.MaxPlasticStrain(&max_plastic_strain));
+    if (sph) PetscCall(sph_.MaxPlasticStrainAndDamage(&max_plastic_strain, &max_damage));
+    // (the SPH shell's hole is the failed particles' area; the cells open to the fluid, those
+    // with a failed corner, cover it and a rim of about half a spacing)
+    const double hole_area = symmetry_factor_ * (sph ? failed_area : eroded_area);
     const double hole_radius = std::sqrt(hole_area / 3.14159265358979323846);
     std::vector<double> plane_cells;
     PetscCall(GatherPlaneCells(&plane_cells));
     const int petals = PetalCountOf(plane_cells, hole_radius);
-    std::vector<std::array<double, 4>> eroded_records;
-    PetscCall(shell_.ErodedElements(&eroded_records));
     double first_erosion = std::numeric_limits<double>::infinity();
-    for (const auto& record : eroded_records) first_erosion = std::min(first_erosion, record[0]);
+    if (fem) {
+      std::vector<std::array<double, 4>> eroded_records;
+      PetscCall(shell_.ErodedElements(&eroded_records));
+      for (const auto& record : eroded_records) first_erosion = std::min(first_erosion, record[0]);
+    }
+    if (sph && sph_.first_break_time() >= 0.0) first_erosion = sph_.first_break_time();
+    if (sph) {
+      structure.Set("open_cells", eroded_cells)
+          .Set("open_cell_area", symmetry_factor_ * eroded_area);
+      eroded_cells = n_failed;
+    }
     // The damage stage reached (docs/theory/coupling.md, "Damage figures").
     const char* stage = eroded_cells == 0 ? (max_plastic_strain > 0.0 ? "bulging" : "elastic")
                         : petals >= 2     ? "petalling"
@@ -620,11 +728,11 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
         .Set("centre_deflection_final", monitor_z_.back())
         .Set("largest_intact_deflection_final", intact_deflection);
     PetscCall(PetscPrintf(comm_,
-                          "  plate: centre deflection peak %.4e m, final %.4e m; %ld cells eroded, "
-                          "hole radius %.4e m (whole plate), %d petals (%s); max plastic strain "
-                          "%.4f\n",
-                          largest_deflection, monitor_z_.back(), eroded_cells, hole_radius, petals,
-                          stage, max_plastic_strain));
+                          "  plate: centre deflection peak %.4e m, final %.4e m; %ld %s, hole "
+                          "radius %.4e m (whole plate), %d petals (%s); max plastic strain %.4f\n",
+                          largest_deflection, monitor_z_.back(), eroded_cells,
+                          sph ? "particles failed" : "cells eroded", hole_radius, petals, stage,
+                          max_plastic_strain));
   }
   structure.Set("leaked_particles", largest_crossed_);
   // Where the two partitions put the structure: its cells (DMPlex) and its interface particles
@@ -632,7 +740,7 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
   {
     int n_ranks = 1;
     PetscCallMPI(MPI_Comm_size(comm_, &n_ranks));
-    const long local[2] = {static_cast<long>(shell_.local_cells()),
+    const long local[2] = {local_cells_,
                            static_cast<long>(fluid.particles().n_owned - fluid.n_fluid_owned())};
     std::vector<long> all(2 * n_ranks);
     PetscCallMPI(MPI_Allgather(local, 2, MPI_LONG, all.data(), 2, MPI_LONG, comm_));
@@ -648,7 +756,7 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
                         "structure (%s): %ld interface particles, %ld cells; peak wall pressure "
                         "%.4e Pa\n",
                         kStructureModelNames[static_cast<int>(options_.model)], glue_.n_global(),
-                        static_cast<long>(shell_.global_cells()), peak_force / area_));
+                        global_cells, peak_force / area_));
   if (scene.taylor) {
     const FluidScene::TaylorReference& wave = *scene.taylor;
     io::Json taylor = io::Json::Object();
@@ -656,8 +764,8 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
         .Set("decay_time", wave.decay_time)
         .Set("arrival_time", wave.arrival_time)
         .Set("wall_pressure_ratio", peak_force / area_ / (2.0 * wave.peak_pressure));
-    if (fem) {
-      analytic::TaylorPlate theory{wave.peak_pressure, wave.decay_time, shell_.total_mass() / area_,
+    if (moving()) {
+      analytic::TaylorPlate theory{wave.peak_pressure, wave.decay_time, structure_mass() / area_,
                                    wave.density * wave.sound_speed + wave.backing_impedance};
       // The plate's velocity peaks where the pressure on it has fallen back to the ambient (the
       // water cavitates, the plate coasts): the first time after the force's peak at which the
@@ -756,8 +864,9 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
       .Set("largest_energy_change_relative",
            largest_energy_change / std::max(std::abs(initial_energy_), 1e-300))
       .Set("interface_compression_work", fluid.interface_compression_work());
-  if (fem) {
-    budgets->emplace_back("structure", fem::ShellEnergyJson(shell_));
+  if (fem) budgets->emplace_back("structure", fem::ShellEnergyJson(shell_));
+  if (sph) budgets->emplace_back("structure", sph_shell::ShellParticlesEnergyJson(sph_));
+  if (moving()) {
     coupled.Set("momentum_initial_z", initial_momentum_[2])
         .Set("momentum_final_z", momentum[2])
         .Set("momentum_error_relative", momentum_scale_ > 0.0

@@ -5,6 +5,7 @@
 #include <petscsys.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -12,9 +13,12 @@
 
 #include "app/scenes/fluid_scene.hpp"
 #include "coupling/glue_interface.hpp"
+#include "coupling/sph_shell_coupling.hpp"
 #include "fem/shell_solver.hpp"
+#include "io/field_output.hpp"
 #include "io/json.hpp"
 #include "sph/fluid_solver.hpp"
+#include "sph_shell/sph_shell_solver.hpp"
 
 namespace undex {
 
@@ -24,6 +28,10 @@ enum class StructureModel : int { kFem = 0, kRigid = 1, kSph = 2 };
 inline constexpr const char* kStructureModelNames[] = {"fem", "rigid", "sph"};
 
 enum class WallAcceleration { kAuto, kExtrapolated, kLagged };
+
+// -cpl_pair_force: the fluid-wall pair terms along the line of centres (the fluid's own pair
+// function) or along the wall's normal (normal flux); auto: normal for the SPH shell.
+enum class WallPairForce { kAuto, kCentres, kNormal };
 
 struct CouplingOptions {
   StructureModel model = StructureModel::kFem;
@@ -35,6 +43,7 @@ struct CouplingOptions {
   // extrapolates for a plate wetted on one side, lags for one wetted on both
   // (docs/theory/coupling.md, "Added mass").
   WallAcceleration wall_acceleration = WallAcceleration::kAuto;
+  WallPairForce pair_force = WallPairForce::kAuto;
 };
 
 // Reads the -cpl_* options; errors name the option and the limit. Collective.
@@ -42,9 +51,9 @@ PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options);
 
 class SceneStructure {
  public:
-  // Reads -cpl_* and -fem_*, places the scene's plate (its wetted face on the scene's plane),
-  // sets up the shell and appends the interface particles to scene->particles. After
-  // fluid.SetFromOptions, before fluid.Setup. Collective.
+  // Reads -cpl_*, -shell_* and -fem_* (or -sph_shell_*), places the scene's plate (its wetted face
+  // on the scene's plane), sets up the shell and appends the interface particles to
+  // scene->particles. After fluid.SetFromOptions, before fluid.Setup. Collective.
   PetscErrorCode Setup(MPI_Comm comm, FluidScene* scene, const sph::FluidSolver& fluid,
                        materials::MaterialLibrary* materials);
   // After fluid.Setup: the start of the histories and, for the FEM shell, the structure step
@@ -57,6 +66,9 @@ class SceneStructure {
   // Whether the fluid wets the plate on both sides (a backing fluid behind it): the fluid solver
   // must be told before its set-up (FluidSolver::SetWallsWettedOnBothSides).
   bool wetted_on_both_sides() const { return two_sided_; }
+  // Whether the fluid-wall pairs act along the wall's normal (-cpl_pair_force): the fluid solver
+  // must be told before its set-up (FluidSolver::SetWallPairsAlongNormal).
+  bool wall_pairs_along_normal() const;
   // After each fluid step: one row of the history. Collective.
   PetscErrorCode Record(const sph::FluidSolver& fluid);
   // Writes DIR/structure.csv (the whole history) and adds the structure's figures, its budget
@@ -66,9 +78,9 @@ class SceneStructure {
                            const std::string& dir, io::Json* figures,
                            std::vector<std::pair<std::string, io::Json>>* budgets);
 
-  // Checkpoint: the shell's state (/shell), the glue's (/glue) and the structure's history and
-  // balances (/structure) in the open parallel file. Collective; false where an HDF5 call failed
-  // on this rank.
+  // Checkpoint: the shell's state (/shell or /sph_shell), the glue's (/glue) and the structure's
+  // history and balances (/structure) in the open parallel file. Collective; false where an HDF5
+  // call failed on this rank.
   bool WriteCheckpoint(hid_t file) const;
   // Reads them back after Setup (same options, ranks and mesh), in place of Attach's start of the
   // history; then Attach(fluid, true) hooks the step. Collective.
@@ -76,8 +88,10 @@ class SceneStructure {
 
   const CouplingOptions& options() const { return options_; }
   long n_interface() const { return glue_.n_global(); }
-  const fem::ShellSolver& shell() const { return shell_; }
   const coupling::GlueInterface& glue() const { return glue_; }
+  // The structure as the companion grid "shell" of fields.h5 (the FEM shell's cells, also for a
+  // rigid wall, or the SPH shell's particles). The structure must outlive the writer.
+  io::FieldWriter::CompanionGrid FieldGrid(std::function<double()> time) const;
 
  private:
   // Every shell cell in the plate's (u, v) plane with its eroded flag, on every rank; and the
@@ -97,11 +111,25 @@ class SceneStructure {
                          double* structure_energy) const;
   PetscErrorCode StructureSums(const sph::FluidSolver& fluid, std::array<double, 3>* force,
                                std::array<double, 3>* shell_momentum) const;
+  // The FEM or the SPH shell (not a rigid wall).
+  bool moving() const { return options_.model != StructureModel::kRigid; }
+  double structure_mass() const;
+  // The SPH shell's fracture figures in the coupled summary (hole from the failed particles).
+  PetscErrorCode SphFractureFigures(io::Json* structure, long* n_failed, double* hole_area) const;
 
   MPI_Comm comm_ = MPI_COMM_NULL;
   CouplingOptions options_;
   fem::ShellSettings settings_;
   fem::ShellSolver shell_;
+  // The SPH shell (-cpl_structure sph): its particles (from the same -shell_* options), its
+  // numerics and its view as the glue's vertices.
+  sph_shell::ShellModel sph_model_;
+  sph_shell::ShellNumerics sph_numerics_;
+  sph_shell::SphShellSolver sph_;
+  coupling::SphCoupledShell sph_coupled_;
+  std::unique_ptr<coupling::FemCoupledShell> fem_coupled_;
+  coupling::CoupledShell* coupled_ = nullptr;  // the one of the two in use (rigid: the FEM's)
+  long local_cells_ = 0;                       // the structure's cells on this rank
   coupling::GlueInterface glue_;
   double area_ = 0.0;             // wetted area of the plate (one side)
   double symmetry_factor_ = 1.0;  // the whole plate over the modelled part

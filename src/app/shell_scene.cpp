@@ -257,19 +257,10 @@ class SphShellRun : public StructureAloneRun {
     double crack_length = 0.0;
     PetscCall(solver_.BrokenBonds(&broken, &crack_length));
     const long n = model_.n_particles();
-    std::vector<int> failed(n, 0);
-    const std::vector<char> owned_failed = solver_.OwnedFailed();
-    for (std::size_t i = 0; i < owned_failed.size(); ++i)
-      failed[solver_.owned_global()[i]] = owned_failed[i];
-    PetscCallMPI(
-        MPI_Allreduce(MPI_IN_PLACE, failed.data(), static_cast<int>(n), MPI_INT, MPI_MAX, comm_));
+    std::vector<int> failed;
     double hole_area = 0.0;
     long n_failed = 0;
-    for (long i = 0; i < n; ++i)
-      if (failed[i]) {
-        hole_area += model_.area[i];
-        ++n_failed;
-      }
+    PetscCall(SphShellFailedParticles(solver_, model_, &failed, &n_failed, &hole_area));
     const double kPi = 3.14159265358979323846;
     const double hole_radius = std::sqrt(hole_area / kPi);
     // Petals: runs of failed particles (the nearest particle to each of 720 samples) on circles.

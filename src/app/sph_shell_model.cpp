@@ -43,6 +43,8 @@ PetscErrorCode ParticlesFromMesh(DM dm, const fem::ShellSettings& settings,
   PetscCall(DMGetCoordinateSection(dm, &coordinate_section));
   PetscCall(VecGetArrayRead(coordinates, &x));
   model->position.assign(3 * n_vertices, 0.0);
+  model->cells.clear();
+  model->cell_part.clear();
   for (PetscInt v = 0; v < n_vertices; ++v) {
     PetscInt offset, dof;
     PetscCall(PetscSectionGetOffset(coordinate_section, vertex_start + v, &offset));
@@ -77,6 +79,10 @@ PetscErrorCode ParticlesFromMesh(DM dm, const fem::ShellSettings& settings,
     PetscInt part = 0;
     if (part_label) PetscCall(DMLabelGetValue(part_label, cell, &part));
     if (part < 0 || part >= static_cast<PetscInt>(n_parts)) part = 0;
+    for (PetscInt k = 0; k < 4; ++k)
+      model->cells.push_back(
+          static_cast<long>(cone[std::min<PetscInt>(k, size - 1)] - vertex_start));
+    model->cell_part.push_back(static_cast<int>(part));
     for (PetscInt k = 0; k < size; ++k) {
       const PetscInt v = cone[k] - vertex_start;
       area[v] += cell_area / size;
@@ -179,6 +185,8 @@ PetscErrorCode BuildSphShellModel(MPI_Comm comm, const fem::ShellSettings& setti
   PetscCall(BroadcastVector(comm, MPI_DOUBLE, &model->area));
   PetscCall(BroadcastVector(comm, MPI_DOUBLE, &model->spacing));
   PetscCall(BroadcastVector(comm, MPI_INT, &model->part));
+  PetscCall(BroadcastVector(comm, MPI_LONG, &model->cells));
+  PetscCall(BroadcastVector(comm, MPI_INT, &model->cell_part));
   members.resize(settings.set_names.size());
   for (std::vector<char>& member : members) PetscCall(BroadcastVector(comm, MPI_CHAR, &member));
   const long n = model->n_particles();
@@ -316,6 +324,28 @@ PetscErrorCode ReadSphShellNumerics(MPI_Comm comm, const fem::ShellSettings& set
              "-sph_shell_dt_safety = %g is not allowed: must be in (0, 1]", numerics->dt_safety);
   PetscCheck(numerics->fixed_dt >= 0.0, comm, PETSC_ERR_USER_INPUT,
              "-sph_shell_dt = %g is not allowed: must be >= 0", numerics->fixed_dt);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SphShellFailedParticles(const sph_shell::SphShellSolver& solver,
+                                       const sph_shell::ShellModel& model, std::vector<int>* failed,
+                                       long* count, double* area) {
+  PetscFunctionBeginUser;
+  const long n = model.n_particles();
+  std::vector<int> flags(n, 0);
+  const std::vector<char> owned_failed = solver.OwnedFailed();
+  for (std::size_t i = 0; i < owned_failed.size(); ++i)
+    flags[solver.owned_global()[i]] = owned_failed[i];
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, flags.data(), static_cast<int>(n), MPI_INT, MPI_MAX,
+                             solver.comm()));
+  *count = 0;
+  *area = 0.0;
+  for (long i = 0; i < n; ++i)
+    if (flags[i]) {
+      *area += model.area[i];
+      ++*count;
+    }
+  if (failed) failed->swap(flags);
   PetscFunctionReturn(0);
 }
 

@@ -4,6 +4,8 @@
 #pragma once
 #include <petscsys.h>
 
+#include <vector>
+
 #include "fem/shell_solver.hpp"
 #include "sph_shell/sph_shell_solver.hpp"
 
@@ -19,5 +21,12 @@ PetscErrorCode BuildSphShellModel(MPI_Comm comm, const fem::ShellSettings& setti
 // -shell_shear_correction from the settings. Collective; errors name the option and the limit.
 PetscErrorCode ReadSphShellNumerics(MPI_Comm comm, const fem::ShellSettings& settings,
                                     sph_shell::ShellNumerics* numerics);
+
+// The failed particles (damage 1 at the failure fraction of their points; their bonds broken):
+// their count and reference area over the model, and where `failed` is given each particle's
+// flag (the model's order, every rank). Collective.
+PetscErrorCode SphShellFailedParticles(const sph_shell::SphShellSolver& solver,
+                                       const sph_shell::ShellModel& model, std::vector<int>* failed,
+                                       long* count, double* area);
 
 }  // namespace undex

@@ -104,7 +104,7 @@ GlueInterface::~GlueInterface() {
   if (kinematics_forest_) PetscSFDestroy(&kinematics_forest_);
 }
 
-PetscErrorCode GlueInterface::Create(MPI_Comm comm, const fem::ShellSolver& shell,
+PetscErrorCode GlueInterface::Create(MPI_Comm comm, const CoupledShell& shell,
                                      const GlueSettings& settings, std::int64_t first_id,
                                      sph::Particles* particles) {
   std::vector<PetscInt> vertices;
@@ -273,7 +273,7 @@ PetscErrorCode GlueInterface::UpdateLeaves(const sph::FluidSolver& fluid) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode GlueInterface::SendForces(const sph::FluidSolver& fluid, fem::ShellSolver* shell) {
+PetscErrorCode GlueInterface::SendForces(const sph::FluidSolver& fluid, CoupledShell* shell) {
   // Particles -> vertices, the transpose of the kinematics: a particle at x_w = x_m + r with
   // x_m = sum_a N_a x_a and r rotating with the interpolated rotation gives vertex a the force
   // N_a F and the moment N_a r x F.
@@ -303,7 +303,7 @@ PetscErrorCode GlueInterface::SendForces(const sph::FluidSolver& fluid, fem::She
 }
 
 PetscErrorCode GlueInterface::Step(double dt, PetscInt max_substeps, sph::FluidSolver* fluid,
-                                   fem::ShellSolver* shell) {
+                                   CoupledShell* shell) {
   std::vector<double> displacement, velocity_before, velocity_after;
   PetscFunctionBeginUser;
   PetscCall(StageBegin(Stage::kCoupling));
@@ -450,7 +450,7 @@ PetscErrorCode GlueInterface::ReadState(hid_t file, const std::string& path) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode GlueInterface::RemoveEroded(sph::FluidSolver* fluid, const fem::ShellSolver& shell) {
+PetscErrorCode GlueInterface::RemoveEroded(sph::FluidSolver* fluid, const CoupledShell& shell) {
   PetscFunctionBeginUser;
   const std::vector<char>& eroded = shell.eroded_cells();
   std::vector<PetscInt> newly;

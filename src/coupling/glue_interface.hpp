@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "fem/shell_solver.hpp"
+#include "coupling/coupled_shell.hpp"
 #include "sph/fluid_solver.hpp"
 #include "sph/particles.hpp"
 
@@ -53,7 +53,7 @@ class GlueInterface {
   // Appends the interface particles of this rank's shell cells to *particles (kind interface,
   // at the reference geometry, ids consecutive from first_id over the ranks in rank order) and
   // replicates their attachment table on every rank. Collective.
-  PetscErrorCode Create(MPI_Comm comm, const fem::ShellSolver& shell, const GlueSettings& settings,
+  PetscErrorCode Create(MPI_Comm comm, const CoupledShell& shell, const GlueSettings& settings,
                         std::int64_t first_id, sph::Particles* particles);
 
   // The coupled step's structure part (sph::FluidSolver::StructureStep): the forces of the owned
@@ -61,7 +61,7 @@ class GlueInterface {
   // by dt (at most max_substeps steps), and the owned interface particles take the shell's
   // end-of-step kinematics. Collective.
   PetscErrorCode Step(double dt, PetscInt max_substeps, sph::FluidSolver* fluid,
-                      fem::ShellSolver* shell);
+                      CoupledShell* shell);
 
   // Checkpoint: the group /glue of the open parallel file: the owned vertices' last accelerations
   // and that step's length (the wall acceleration's extrapolation), the cells whose particles are
@@ -91,10 +91,10 @@ class GlueInterface {
   // new places where every rank holds the same ones as at the build, else builds the forest.
   // Collective.
   PetscErrorCode UpdateLeaves(const sph::FluidSolver& fluid);
-  PetscErrorCode SendForces(const sph::FluidSolver& fluid, fem::ShellSolver* shell);
+  PetscErrorCode SendForces(const sph::FluidSolver& fluid, CoupledShell* shell);
   // Removes the interface particles of the cells eroded since the last call, so that the fluid
   // vents through the hole. Collective.
-  PetscErrorCode RemoveEroded(sph::FluidSolver* fluid, const fem::ShellSolver& shell);
+  PetscErrorCode RemoveEroded(sph::FluidSolver* fluid, const CoupledShell& shell);
 
   MPI_Comm comm_ = MPI_COMM_NULL;
   std::int64_t first_id_ = 0;

@@ -469,7 +469,20 @@ void FluidSolver::AddInterfaceRates(Rates* rates) {
       if (!OnWallSide(p, f, w)) continue;
       const double hbar = 0.5 * (p.smoothing_length[f] + p.smoothing_length[w]);
       if (!(r < kKernelSupport * hbar)) continue;
-      const double dv[3] = {p.vx[f] - p.vx[w], p.vy[f] - p.vy[w], p.vz[f] - p.vz[w]};
+      double dv[3] = {p.vx[f] - p.vx[w], p.vy[f] - p.vy[w], p.vz[f] - p.vz[w]};
+      // Normal flux: the pair's relative velocity and force along the wall's normal n_w only
+      // ((dv.n) n into the pair function, (dx.n) n as the force's direction), so the rates'
+      // dv.dx becomes (dv.n)(dx.n) and the pair stays conservative in momentum and energy.
+      double direction[3] = {dx[0], dx[1], dx[2]};
+      if (wall_pairs_along_normal_) {
+        const double n[3] = {p.normal_x[w], p.normal_y[w], p.normal_z[w]};
+        const double dv_n = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
+        const double dx_n = dx[0] * n[0] + dx[1] * n[1] + dx[2] * n[2];
+        for (int d = 0; d < 3; ++d) {
+          dv[d] = dv_n * n[d];
+          direction[d] = dx_n * n[d];
+        }
+      }
       const bool explosive = p.lighting_time[f] < std::numeric_limits<double>::infinity();
       double c_wall = p.sound_speed[f], rho_wall = p.density[f];
       if (options_.wall_density == WallDensity::kEos) {
@@ -492,15 +505,15 @@ void FluidSolver::AddInterfaceRates(Rates* rates) {
           FluidPairRates(fluid, wall, dx, dv, hbar, gradient, options_.viscosity);
       const double fluid_side = -mass_wall * pair.force_factor * gradient;
       const double wall_side = -p.mass[f] * fluid_side;  // the force on w, -m_f (a_f share)
-      rates->ax[f] += fluid_side * dx[0];
-      rates->ay[f] += fluid_side * dx[1];
-      rates->az[f] += fluid_side * dx[2];
+      rates->ax[f] += fluid_side * direction[0];
+      rates->ay[f] += fluid_side * direction[1];
+      rates->az[f] += fluid_side * direction[2];
       rates->energy_rate[f] += pair.energy_rate_i;
       rates->density_rate[f] += pair.density_rate_i;
       rates->max_mu[f] = std::max(rates->max_mu[f], pair.mu);
-      rates->ax[w] += wall_side * dx[0];
-      rates->ay[w] += wall_side * dx[1];
-      rates->az[w] += wall_side * dx[2];
+      rates->ax[w] += wall_side * direction[0];
+      rates->ay[w] += wall_side * direction[1];
+      rates->az[w] += wall_side * direction[2];
       // Once per pair whose fluid side is kept: a pair with a mirror image of a fluid particle
       // is the image of one with the particle itself, listed in the wall particle's image's row.
       // (a translated ghost's pair is listed here only when its rows are not both kept)

@@ -183,6 +183,11 @@ class FluidSolver {
     walls_two_sided_ = true;
     force_rebuild_ = true;
   }
+  // The fluid-wall pair terms act along the wall particle's normal (normal flux: the force, the
+  // relative velocity in the energy, continuity and viscosity terms projected on n_w) instead of
+  // the line of centres (docs/theory/coupling.md, "The SPH shell: normal flux").
+  void SetWallPairsAlongNormal(bool along_normal) { wall_pairs_along_normal_ = along_normal; }
+  bool wall_pairs_along_normal() const { return wall_pairs_along_normal_; }
 
  private:
   using Rates = FluidRates;  // one evaluation of the right-hand side
@@ -301,6 +306,7 @@ class FluidSolver {
   double interface_compression_work_ = 0.0;
   long crossed_wall_ = 0;
   bool walls_two_sided_ = false;
+  bool wall_pairs_along_normal_ = false;
   long crossings_ = 0;  // this rank's fluid particles seen crossing an intact wall (two-sided)
   double step_compression_power_ = 0.0;  // this rank's, at the last evaluation
   double last_compression_power_ = 0.0;  // global, at the end of the last step

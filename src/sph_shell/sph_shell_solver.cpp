@@ -674,10 +674,14 @@ void SphShellSolver::Acceleration(std::size_t i, Vector3* acceleration,
                         external_force_[6 * i + 3 + d];
   }
   const Vector3 n = VectorAt(director_, i);
+  Vector3 moment = n.cross(director_force) + VectorAt(point_moment_, i);
+  if (!coupling_load_.empty()) {
+    force += VectorAt(coupling_load_, 2 * i);
+    moment += VectorAt(coupling_load_, 2 * i + 1);
+  }
   // Mass-proportional damping on the lagged velocity v^(n-1/2).
   *acceleration = force / mass_[i] - damping_ * VectorAt(velocity_, i);
-  *angular_acceleration = (n.cross(director_force) + VectorAt(point_moment_, i)) / inertia_[i] -
-                          damping_ * VectorAt(spin_, i);
+  *angular_acceleration = moment / inertia_[i] - damping_ * VectorAt(spin_, i);
 }
 
 void SphShellSolver::ApplyVelocityConditions(std::size_t i, Eigen::Ref<Vector3> velocity,
@@ -746,6 +750,11 @@ PetscErrorCode SphShellSolver::Step(double dt) {
       work[1] -= 0.5 * ((mode_old[6 * i + d] + mode_force_[6 * i + d]) * dx +
                         (mode_old[6 * i + 3 + d] + mode_force_[6 * i + 3 + d]) * dn);
       work[2] += point_moment_[3 * i + d] * last_dt_step * spin_[3 * i + d];
+      if (!coupling_load_.empty()) {
+        // (held over the step: its work is the load times the step's increment)
+        work[2] += coupling_load_[6 * i + d] * position_increment_[3 * i + d] +
+                   coupling_load_[6 * i + 3 + d] * last_dt_step * spin_[3 * i + d];
+      }
       work[2] += 0.5 * ((external_old[6 * i + d] + external_force_[6 * i + d]) * dx +
                         (external_old[6 * i + 3 + d] + external_force_[6 * i + 3 + d]) * dn);
     }
@@ -770,6 +779,15 @@ PetscErrorCode SphShellSolver::Step(double dt) {
   last_dt_ = dt;
   ++steps_;
   RecordMonitor();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SphShellSolver::BookCouplingLoadChange() {
+  PetscFunctionBeginUser;
+  double kinetic = KineticEnergyAtStepEnd(last_dt_);
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &kinetic, 1, MPI_DOUBLE, MPI_SUM, comm_));
+  energies_.external_work += kinetic - energies_.kinetic;
+  energies_.kinetic = kinetic;
   PetscFunctionReturn(0);
 }
 

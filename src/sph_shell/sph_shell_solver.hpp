@@ -37,7 +37,11 @@ struct ShellModel {
   // The particle spacing [m] (the square root of the mean area of the cells around a vertex;
   // empty: sqrt(A)), which sets the smoothing length.
   std::vector<double> spacing;
-  std::vector<int> part;                    // part index per particle
+  std::vector<int> part;  // part index per particle
+  // The mesh's cells the particles are the vertices of (the fluid coupling's wall): 4 particle
+  // indices each (a triangle's third twice) and each cell's part.
+  std::vector<long> cells;
+  std::vector<int> cell_part;
   std::vector<unsigned char> fixed;         // bit d (0..5: ux, uy, uz, rx, ry, rz) fixed
   std::vector<double> velocity;             // initial velocity, 3 per particle [m/s]
   std::vector<char> prescribed;             // 1: ux, uy, uz driven at prescribed_velocity
@@ -132,6 +136,25 @@ class SphShellSolver {
   void SetOwnedPointMoments(const std::vector<double>& moments) { point_moment_ = moments; }
   // Global index of each owned particle (the model's order).
   const std::vector<long>& owned_global() const { return global_index_; }
+  // The rank that owns each particle (the model's order; the same on every rank, fixed at
+  // set-up). Owned particles are in the model's order on each rank.
+  const std::vector<int>& owners() const { return owner_; }
+  // The length of the last step (0 before the first: its kick is a half kick).
+  double last_step_dt() const { return last_dt_; }
+  // Owned particle i's director, reference normal, velocity v^(n+1/2) and angular velocity.
+  Vector3 director(long i) const { return Eigen::Map<const Vector3>(&director_[3 * i]); }
+  Vector3 reference_normal(long i) const { return Eigen::Map<const Vector3>(&normal0_[3 * i]); }
+  Vector3 velocity(long i) const { return Eigen::Map<const Vector3>(&velocity_[3 * i]); }
+  Vector3 spin(long i) const { return Eigen::Map<const Vector3>(&spin_[3 * i]); }
+  // Replaces the fluid's loads on the owned particles (the coupling): a force and a moment
+  // (global axes) each, 6 per particle, held until replaced; their work counts in the external
+  // work, the moment's part along the director is dropped (no drilling rotation). Not
+  // collective.
+  void SetOwnedCouplingLoads(const std::vector<double>& loads) { coupling_load_ = loads; }
+  // After SetOwnedCouplingLoads, before the next step: the velocity at the end of the last step
+  // (v^(n-1/2) plus half a kick at the loads) moves with the new loads; the change of the
+  // kinetic energy is the loads' work at that instant (external work). Collective.
+  PetscErrorCode BookCouplingLoadChange();
   // Current position of owned particle i.
   Vector3 position(long i) const { return Eigen::Map<const Vector3>(&position_[3 * i]); }
   Vector3 reference_position(long i) const { return Eigen::Map<const Vector3>(&reference_[3 * i]); }
@@ -204,6 +227,7 @@ class SphShellSolver {
   std::vector<unsigned char> fixed_;
   std::vector<char> prescribed_;
   std::vector<double> prescribed_velocity_, point_force_, point_moment_;
+  std::vector<double> coupling_load_;  // force, moment per owned particle (empty: none)
   // Neighbour lists of the owned particles (CSR): local index, g_IJ, g_JI, X_IJ, mode weights.
   std::vector<std::size_t> neighbour_offsets_;
   std::vector<std::size_t> neighbours_;

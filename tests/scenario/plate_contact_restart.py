@@ -4,7 +4,9 @@ as the run never interrupted, on 1 and 2 ranks: every particle field of the chec
 interface particles), the shell's state (/shell), the glue's (/glue), the structure history
 (structure.csv) and every frame of fields.h5, particles and shell, bit for bit. The contact case
 at 8 mm to 0.1 ms, killed at 50 us: cells have eroded by then (at about 30 us), so the removed
-interface particles and the eroded cells cross the restart too."""
+interface particles and the eroded cells cross the restart too. The same with the SPH shell
+(-cpl_structure sph, full SPH): its state (/sph_shell) instead of the shell's, its particles failed
+and their cells opened before the kill (the first bonds break at about 25 us)."""
 import os
 import sys
 
@@ -33,11 +35,13 @@ def datasets(path, groups):
 
 
 failures = 0
-for n_ranks in (1, 2):
-    whole, killed, different = run_killed_and_restarted(args, n_ranks, options,
-                                                        f"plate_restart_np{n_ranks}")
-    checkpoint_a = datasets(os.path.join(whole, "checkpoint.h5"), ["shell", "glue", "structure"])
-    checkpoint_b = datasets(os.path.join(killed, "checkpoint.h5"), ["shell", "glue", "structure"])
+for structure, n_ranks in (("fem", 1), ("fem", 2), ("sph", 1), ("sph", 2)):
+    groups = ["shell" if structure == "fem" else "sph_shell", "glue", "structure"]
+    whole, killed, different = run_killed_and_restarted(
+        args, n_ranks, options + ["-cpl_structure", structure],
+        f"plate_restart_{structure}_np{n_ranks}")
+    checkpoint_a = datasets(os.path.join(whole, "checkpoint.h5"), groups)
+    checkpoint_b = datasets(os.path.join(killed, "checkpoint.h5"), groups)
     different += [name for name in checkpoint_a if checkpoint_a[name] != checkpoint_b.get(name)]
     fields_a = datasets(os.path.join(whole, "fields.h5"), ["particles", "shell"])
     fields_b = datasets(os.path.join(killed, "fields.h5"), ["particles", "shell"])
@@ -48,7 +52,7 @@ for n_ranks in (1, 2):
             open(os.path.join(killed, "structure.csv")) as b:
         if a.read() != b.read():
             different.append("structure.csv")
-    print(f"np={n_ranks}: restarted run differs from the uninterrupted one in: "
+    print(f"{structure}, np={n_ranks}: restarted run differs from the uninterrupted one in: "
           f"{different or 'nothing'} ({len(checkpoint_a)} structure datasets, "
           f"{len(fields_a)} field datasets compared)")
     failures += bool(different)
