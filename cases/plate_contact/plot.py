@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Pictures of a plate_contact run (or any plate_charge run): the deflection history (the centre's
-until the first erosion, the intact plate's largest) and the deformed plate coloured by damage at
-four times, mirrored to the whole plate.
+"""Pictures of a plate_contact run (or any plate_charge run, SPH-FEM or full SPH): the deflection
+history (the centre's until the first erosion, the intact plate's largest) and the deformed plate
+coloured by damage at four times, mirrored to the whole plate.
 
     /usr/bin/python3 cases/plate_contact/plot.py out/plate_contact [more output dirs ...]
 
@@ -25,19 +25,44 @@ def summary(directory):
         return json.load(handle)
 
 
+def particle_shell(group):
+    """Whether a shell frame holds SPH shell particles (full SPH, -cpl_structure sph) rather than
+    the FEM shell's cells."""
+    return "eroded" not in group
+
+
+def failed_particles(group):
+    """The SPH shell's failed particles: damage 1 (its default failure fraction: at every point),
+    every bond broken."""
+    return group["damage"][...] >= 1.0
+
+
 def intact_deflection(directory):
-    """Per shell frame: the time and the largest deflection (along z) of the cells not eroded."""
+    """Per shell frame: the time and the largest deflection (along z) of the cells not eroded (the
+    SPH shell: of the particles not failed)."""
     times, largest = [], []
     with h5py.File(os.path.join(directory, "fields.h5"), "r") as fields:
         frames = sorted(fields["shell"].keys())
         reference = fields["shell"][frames[0]]["coordinates"][...][:, 2]
         for name in frames:
             group = fields["shell"][name]
-            lift = np.abs(group["coordinates"][...][:, 2] - reference).reshape(-1, 4)
-            intact = group["eroded"][...] < 0.5
+            lift = np.abs(group["coordinates"][...][:, 2] - reference)
+            if particle_shell(group):
+                intact = ~failed_particles(group)
+            else:
+                lift = lift.reshape(-1, 4)
+                intact = group["eroded"][...] < 0.5
             times.append(float(group.attrs["time"]))
             largest.append(lift[intact].max() if intact.any() else np.nan)
     return np.array(times), np.array(largest)
+
+
+def particle_cells(fields, frames):
+    """The SPH shell's particles as triangles of their reference positions (a Delaunay
+    triangulation of the flat plate), to draw them as a surface."""
+    import matplotlib.tri as tri
+    reference = fields["shell"][frames[0]]["coordinates"][...]
+    return tri.Triangulation(reference[:, 0], reference[:, 1]).triangles
 
 
 def deflection_history(directories):
@@ -72,10 +97,21 @@ def plate_pictures(directory):
         figure = plt.figure(figsize=(12, 3.6))
         for index, name in enumerate(picks):
             group = fields["shell"][name]
-            corners = group["coordinates"][...].reshape(-1, 4, 3)
-            damage = np.minimum(group["damage"][...], 1.0)
-            eroded = group["eroded"][...] > 0.5
             time = float(group.attrs["time"])
+            if particle_shell(group):
+                # (triangles of particles; those with a failed corner are open)
+                triangles = particle_cells(fields, frames)
+                positions = group["coordinates"][...]
+                corners = positions[triangles]
+                failed = failed_particles(group)
+                eroded = failed[triangles].any(axis=1)
+                damage = np.minimum(group["damage"][...], 1.0)[triangles].mean(axis=1)
+                removed = f"{int(failed.sum())} particles failed"
+            else:
+                corners = group["coordinates"][...].reshape(-1, 4, 3)
+                damage = np.minimum(group["damage"][...], 1.0)
+                eroded = group["eroded"][...] > 0.5
+                removed = f"{int(eroded.sum())} cells eroded"
             # Mirror the quarter across x = 0 and y = 0 (the scene's symmetry planes).
             polygons, colours = [], []
             for sx in (1, -1):
@@ -94,8 +130,7 @@ def plate_pictures(directory):
             axes.set_ylim(-extent, extent)
             axes.set_zlim(-0.2 * extent, 0.8 * extent)
             axes.view_init(elev=25, azim=-60)
-            axes.set_title(f"t = {1e3 * time:.3f} ms, {int(eroded.sum())} cells eroded",
-                           fontsize=9)
+            axes.set_title(f"t = {1e3 * time:.3f} ms, {removed}", fontsize=9)
             axes.set_xticks([])
             axes.set_yticks([])
             axes.set_zticks([])

@@ -4,9 +4,12 @@ follow, 5, 3.33 and 2.5 mm) and prints the table of docs/cases/plate_contact.md:
 petals, damage stage, deflection, cost; with Keil's and Rajendran-Narasimhan's hole radii.
 
     /usr/bin/python3 cases/plate_contact/run.py [--levels 6,4,3] [--ranks 2] [--undex build/undex]
+                                                [--structure fem|sph]
 
-Each level writes out/plate_contact_<dx>mm/ (the case's output contract) and the pictures of
-plot.py; the table goes to out/plate_contact_levels.json as well."""
+--structure sph runs the case full SPH (the SPH shell, its particles at the same mesh's vertices).
+Each level writes out/plate_contact_<dx>mm/ (out/plate_contact_sph_<dx>mm/ with sph: the case's
+output contract) and the pictures of plot.py; the table goes to out/plate_contact_levels.json
+(out/plate_contact_sph_levels.json) as well."""
 import argparse
 import json
 import math
@@ -43,16 +46,20 @@ def main():
     parser.add_argument("--levels", default="6,4,3", help="particle spacings in mm")
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--undex", default=os.path.join(ROOT, "build", "undex"))
+    parser.add_argument("--structure", choices=("fem", "sph"), default="fem",
+                        help="the plate as the FEM shell (SPH-FEM) or the SPH shell (full SPH)")
     args = parser.parse_args()
+    tag = "" if args.structure == "fem" else "sph_"
     rows = []
     for level in [float(value) for value in args.levels.split(",")]:
         dx = 1e-3 * level
         cells = int(round(0.2 / (0.8333 * dx)))  # cells about 5/6 of the spacing
-        out = os.path.join(ROOT, "out", f"plate_contact_{level:g}mm")
+        out = os.path.join(ROOT, "out", f"plate_contact_{tag}{level:g}mm")
         command = ["mpiexec", "-n", str(args.ranks), "--oversubscribe", args.undex,
                    "-options_file", os.path.join(HERE, "case.yaml"), "-sph_dx", str(dx),
                    "-sph_sponge_width", str(5 * dx), "-shell_plate_cells", f"{cells},{cells}",
-                   "-output_dir", out, "-progress_interval", "30"]
+                   "-cpl_structure", args.structure, "-output_dir", out,
+                   "-progress_interval", "30"]
         print(" ".join(command), flush=True)
         subprocess.run(command, check=True)
         subprocess.run([sys.executable, os.path.join(HERE, "plot.py"), out], check=True)
@@ -66,7 +73,8 @@ def main():
                      "first_erosion_time": structure["first_erosion_time"],
                      "centre_deflection_peak": structure["centre_deflection_peak"],
                      "largest_intact_deflection_final": structure["largest_intact_deflection_final"],
-                     "eroded_cells": structure["eroded_cells"],
+                     "eroded_cells": structure.get("eroded_cells",
+                                                   structure.get("failed_particles")),
                      "leaked_particles": structure["leaked_particles"],
                      "energy_change": summary["budgets"]["coupled"]["largest_energy_change_relative"]})
     keil = keil_radius(CHARGE_MASS, THICKNESS)
@@ -85,7 +93,7 @@ def main():
               f"{1e3 * row['centre_deflection_peak']:.1f} | "
               f"{1e3 * row['largest_intact_deflection_final']:.1f} | {row['energy_change']:.1e} |")
     os.makedirs(os.path.join(ROOT, "out"), exist_ok=True)
-    with open(os.path.join(ROOT, "out", "plate_contact_levels.json"), "w") as handle:
+    with open(os.path.join(ROOT, "out", f"plate_contact_{tag}levels.json"), "w") as handle:
         json.dump({"keil_radius": keil, "levels": rows}, handle, indent=1)
 
 
