@@ -12,6 +12,8 @@ held by -shell_bc_<set> as the scene holds the built-in plate's edges).
    (the fluid stays below the plate: no particle crosses it), and the history agrees with the
    built-in plate's to 1e-3 (the elements' local frames start from another corner; measured
    4e-4).
+3. The SPH shell (-cpl_structure sph, failure off) on the first mesh: its history is that of the
+   SPH shell on the built-in plate to 1e-9 (measured 4.4e-12), no particle crossing.
 """
 import json
 import os
@@ -90,4 +92,31 @@ for name, limit in (("gmsh_plate", 1e-10), ("gmsh_plate_reversed", 1e-3)):
           f"{structure['wetted_area']:.6g} m^2, crossed {structure['leaked_particles']}")
     ok &= len(history) == len(builtin) and worst < limit and structure["leaked_particles"] == 0
     ok &= abs(structure["wetted_area"] - 0.04) < 1e-12
+# The SPH shell (full SPH) on the same mesh: its particles at the mesh's vertices, the cells its
+# wall; against the SPH shell on the built-in plate (measured 4.4e-12: the particles' tangent
+# frames and order come from the mesh).
+sph = ["-cpl_structure", "sph", "-sph_shell_failure_fraction", "0"]
+sph_small = [option for option in small]
+sph_small.remove("-fem_erosion_fraction")
+sph_small.remove("0")
+
+
+def run_sph(name, options):
+    directory = os.path.abspath(name)
+    shutil.rmtree(directory, ignore_errors=True)
+    run_undex(args, 1, sph_small + sph + options + ["-output_dir", directory])
+    with open(os.path.join(directory, "summary.json")) as handle:
+        summary = json.load(handle)
+    return summary, np.genfromtxt(os.path.join(directory, "structure.csv"), delimiter=",",
+                                  names=True)
+
+
+_, sph_builtin = run_sph("gmsh_sph_builtin", [])
+summary, history = run_sph("gmsh_sph_plate",
+                           ["-shell_mesh", os.path.abspath("gmsh_plate.msh")] + conditions)
+worst = difference(history, sph_builtin)
+print(f"SPH shell on the Gmsh plate: largest relative difference from the built-in plate "
+      f"{worst:.1e}, crossed {summary['figures']['structure']['leaked_particles']}")
+ok &= len(history) == len(sph_builtin) and worst < 1e-9
+ok &= summary["figures"]["structure"]["leaked_particles"] == 0
 sys.exit(0 if ok else 1)
