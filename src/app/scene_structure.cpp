@@ -9,6 +9,7 @@
 #include "analytic/taylor_plate.hpp"
 #include "app/sph_shell_model.hpp"
 #include "core/all_gather.hpp"
+#include "core/options.hpp"
 #include "fem/hole_figures.hpp"
 #include "fem/shell_output.hpp"
 #include "io/hdf5_io.hpp"
@@ -23,6 +24,10 @@ PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options) {
   PetscInt model = static_cast<PetscInt>(options->model);
   PetscInt wall_acceleration = static_cast<PetscInt>(options->wall_acceleration);
   PetscInt pair_force = static_cast<PetscInt>(options->pair_force);
+  constexpr PetscInt kMostParts = 64;
+  char* part_names[kMostParts];
+  PetscInt n_part_names = kMostParts;
+  PetscBool parts_given = PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "cpl_", "Fluid-structure coupling", nullptr);
   PetscCall(PetscOptionsEList("-structure",
@@ -49,7 +54,24 @@ PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options) {
                               "for the SPH shell, centres for the FEM shell and the rigid wall)",
                               nullptr, kPairForceNames, 3, kPairForceNames[pair_force], &pair_force,
                               nullptr));
+  PetscCall(PetscOptionsStringArray("-wetted_parts",
+                                    "The shell parts the fluid wets, comma-separated (their "
+                                    "cells carry the interface particles; the others are dry, "
+                                    "behind the wetted face; default: every part)",
+                                    nullptr, part_names, &n_part_names, &parts_given));
   PetscOptionsEnd();
+  PetscBool parts_named = PETSC_FALSE;
+  PetscCall(PetscOptionsHasName(nullptr, "cpl_", "-wetted_parts", &parts_named));
+  PetscCheck(!parts_named || (parts_given && n_part_names > 0), comm, PETSC_ERR_USER_INPUT,
+             "-cpl_wetted_parts is empty: name at least one shell part (e.g. -cpl_wetted_parts "
+             "plate)");
+  if (parts_given) {
+    options->wetted_parts.clear();
+    for (PetscInt k = 0; k < n_part_names; ++k) {
+      options->wetted_parts.emplace_back(part_names[k]);
+      PetscCall(PetscFree(part_names[k]));
+    }
+  }
   options->model = static_cast<StructureModel>(model);
   options->wall_acceleration = static_cast<WallAcceleration>(wall_acceleration);
   options->pair_force = static_cast<WallPairForce>(pair_force);
@@ -69,6 +91,16 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
   const FluidScene::StructureReference& reference = *scene->structure;
   PetscCall(ReadCouplingOptions(comm, &options_));
   const bool sph = options_.model == StructureModel::kSph;
+  // (a case file may hold both solvers' numerics: the unused ones' error says why)
+  const std::string model = kStructureModelNames[static_cast<int>(options_.model)];
+  if (options_.model != StructureModel::kFem)
+    ExplainUnusedOptions("fem_",
+                         "the FEM shell's options are not read with -cpl_structure " + model);
+  if (!sph)
+    ExplainUnusedOptions("sph_shell_",
+                         "the SPH shell's options are not read with "
+                         "-cpl_structure " +
+                             model);
   if (sph) {
     PetscCall(fem::ReadShellStructure(comm, &settings_, materials));
     PetscCall(ReadSphShellNumerics(comm, settings_, &sph_numerics_));
@@ -166,6 +198,7 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
       for (int d = 0; d < 3; ++d) cell_normal_[cell][d] = n[d] / std::max(length, 1e-300);
     }
   }
+  PetscCall(MarkWettedCells(comm));
   std::vector<int> wetted_sides = reference.wetted_sides;
   if (mesh) {
     PetscCall(CheckMeshOnPlate(comm, *scene, e3, &wetted_sides));
@@ -180,6 +213,7 @@ PetscErrorCode SceneStructure::Setup(MPI_Comm comm, FluidScene* scene,
           ? static_cast<int>(options_.layers)
           : static_cast<int>(std::ceil(sph::kKernelSupport * glue.smoothing_length_factor));
   glue.wetted_sides = wetted_sides;
+  glue.wetted_cells = wetted_cell_;
   two_sided_ = reference.wetted_sides.size() == 2;
   glue.lagged_wall_acceleration =
       options_.wall_acceleration == WallAcceleration::kLagged ||
@@ -218,6 +252,20 @@ PetscErrorCode SceneStructure::CheckMeshOnPlate(MPI_Comm comm, const FluidScene&
   if (rank == 0) first_cell = 0;
   for (std::size_t cell = 0; cell < thickness.size() && bad < 0; ++cell) {
     const double* x = &corners[12 * cell];
+    if (!wetted_cell_[cell]) {
+      // A dry cell: no corner in front of the wetted face, where the water is (the side
+      // wetted_sides[0] of the face: wetted_sides[0] * height > 0).
+      for (int i = 0; i < 4 && bad < 0; ++i) {
+        double height = 0.0;
+        for (int d = 0; d < 3; ++d)
+          height += (x[3 * i + d] - reference.plate.origin[d]) * plate_normal[d];
+        if (reference.wetted_sides[0] * height > tolerance)
+          bad = first_cell + static_cast<long>(cell), kind = 4,
+          values[0] = reference.wetted_sides[0] * height,
+          values[1] = static_cast<double>(cell_part_[cell]);
+      }
+      continue;
+    }
     const std::array<double, 3>& n = cell_normal_[cell];
     const double along = n[0] * plate_normal[0] + n[1] * plate_normal[1] + n[2] * plate_normal[2];
     const double mid_plane = -reference.wetted_sides[0] * 0.5 * thickness[cell];
@@ -263,6 +311,14 @@ PetscErrorCode SceneStructure::CheckMeshOnPlate(MPI_Comm comm, const FluidScene&
              "face [%g, %g] x [%g, %g]: it has no fluid below it",
              file.c_str(), first, report[1], report[2], domain.lower[0], domain.upper[0],
              domain.lower[1], domain.upper[1]);
+  const std::size_t dry_part = report[0] == 4.0 ? static_cast<std::size_t>(report[2]) : 0;
+  PetscCheck(report[0] != 4.0, comm, PETSC_ERR_USER_INPUT,
+             "-shell_mesh %s: cell %ld of the dry part '%s' (not in -cpl_wetted_parts) reaches "
+             "%g m into the water: a dry part must lie behind the wetted face, outside the water "
+             "box",
+             file.c_str(), first,
+             dry_part < settings_.parts.size() ? settings_.parts[dry_part].name.c_str() : "?",
+             report[1]);
   int orientations[2] = {orientation == 1 || orientation == 2,
                          orientation == -1 || orientation == 2};
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, orientations, 2, MPI_INT, MPI_MAX, comm_));
@@ -279,8 +335,40 @@ PetscErrorCode SceneStructure::CheckMeshOnPlate(MPI_Comm comm, const FluidScene&
 PetscErrorCode SceneStructure::MeshArea(double* area) const {
   PetscFunctionBeginUser;
   double local = 0.0;
-  for (double a : cell_area_) local += a;
+  for (std::size_t cell = 0; cell < cell_area_.size(); ++cell)
+    if (wetted_cell_[cell]) local += cell_area_[cell];
   PetscCallMPI(MPI_Allreduce(&local, area, 1, MPI_DOUBLE, MPI_SUM, comm_));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SceneStructure::MarkWettedCells(MPI_Comm comm) {
+  PetscFunctionBeginUser;
+  const std::size_t n_parts = settings_.parts.size();
+  wetted_part_.assign(n_parts, options_.wetted_parts.empty() ? 1 : 0);
+  std::string known;
+  for (const fem::ShellPart& part : settings_.parts)
+    known += (known.empty() ? "" : ", ") + part.name;
+  for (const std::string& name : options_.wetted_parts) {
+    std::size_t k = 0;
+    while (k < n_parts && settings_.parts[k].name != name) ++k;
+    PetscCheck(k < n_parts, comm, PETSC_ERR_USER_INPUT,
+               "-cpl_wetted_parts: %s has no shell part '%s' (its parts: %s)",
+               settings_.mesh_file.empty() ? "the built-in plate" : settings_.mesh_file.c_str(),
+               name.c_str(), known.c_str());
+    wetted_part_[k] = 1;
+  }
+  // Each local cell's part, in CellCorners' order.
+  cell_part_.clear();
+  if (options_.model == StructureModel::kSph) {
+    for (long c : sph_coupled_.local_cells()) cell_part_.push_back(sph_model_.cell_part[c]);
+  } else {
+    cell_part_ = shell_.cell_parts();
+  }
+  PetscCheck(static_cast<long>(cell_part_.size()) == local_cells_, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+             "SceneStructure: %zu cell parts for %ld cells", cell_part_.size(), local_cells_);
+  wetted_cell_.resize(cell_part_.size());
+  for (std::size_t cell = 0; cell < cell_part_.size(); ++cell)
+    wetted_cell_[cell] = part_wetted(static_cast<int>(cell_part_[cell])) ? 1 : 0;
   PetscFunctionReturn(0);
 }
 
@@ -400,7 +488,9 @@ PetscErrorCode SceneStructure::Record(const sph::FluidSolver& fluid) {
   largest_crossed_ = std::max(largest_crossed_, fluid.crossed_wall());
   if (moving() && !(first_erosion_time_ < 1e300)) {
     int eroded_here = 0, eroded = 0;
-    for (char flag : coupled_->eroded_cells()) eroded_here |= flag ? 1 : 0;
+    const std::vector<char>& flags = coupled_->eroded_cells();
+    for (std::size_t cell = 0; cell < flags.size(); ++cell)
+      eroded_here |= flags[cell] && wetted_cell_[cell] ? 1 : 0;
     PetscCallMPI(MPI_Allreduce(&eroded_here, &eroded, 1, MPI_INT, MPI_MAX, comm_));
     if (eroded) first_erosion_time_ = fluid.time();
   }
@@ -547,14 +637,15 @@ int SceneStructure::PetalCountOf(const std::vector<double>& cell_data, double ho
 }
 
 PetscErrorCode SceneStructure::GatherPlaneCells(std::vector<double>* cell_data) const {
-  // Every cell's corners in the plate's (u, v) plane and its eroded flag (9 values), on every
-  // rank.
+  // Every wetted cell's corners in the plate's (u, v) plane and its eroded flag (9 values), on
+  // every rank.
   std::vector<PetscInt> vertices;
   std::vector<double> corners, thickness, local;
   PetscFunctionBeginUser;
   PetscCall(coupled_->CellCorners(&vertices, &corners, &thickness));
   const std::vector<char>& eroded = coupled_->eroded_cells();
   for (std::size_t cell = 0; cell < thickness.size(); ++cell) {
+    if (!wetted_cell_[cell]) continue;  // (the hole is in the wetted plate)
     for (int i = 0; i < 4; ++i) {
       const double* x = &corners[12 * cell + 3 * i];
       double u = 0.0, v = 0.0;
@@ -577,7 +668,19 @@ PetscErrorCode SceneStructure::SphFractureFigures(io::Json* structure, long* n_f
   double crack_length = 0.0;
   PetscFunctionBeginUser;
   PetscCall(sph_.BrokenBonds(&broken, &crack_length));
-  PetscCall(SphShellFailedParticles(sph_, sph_model_, nullptr, n_failed, hole_area));
+  // (the hole: the failed particles of the wetted parts; the dry parts' are counted apart)
+  std::vector<int> failed;
+  long all_failed = 0;
+  double all_area = 0.0;
+  PetscCall(SphShellFailedParticles(sph_, sph_model_, &failed, &all_failed, &all_area));
+  *n_failed = 0;
+  *hole_area = 0.0;
+  for (std::size_t i = 0; i < failed.size(); ++i) {
+    if (!failed[i] || !part_wetted(sph_model_.part[i])) continue;
+    ++*n_failed;
+    *hole_area += sph_model_.area[i];
+  }
+  structure->Set("dry_failed_particles", all_failed - *n_failed);
   const double* where = sph_.first_break_position();
   structure->Set("broken_bonds", broken)
       .Set("crack_length", symmetry_factor_ * crack_length)
@@ -639,16 +742,23 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
   if (moving()) {
     // The hole: the eroded cells' reference area (the SPH shell: its failed particles'), in the
     // whole plate (2^n times the modelled part), and its equivalent radius sqrt(A / pi).
+    // (wetted cells only; the dry parts' eroded cells are counted apart)
     double eroded_area = 0.0;
-    long eroded_cells = 0;
+    long eroded_cells = 0, dry_eroded = 0;
     const std::vector<char>& eroded = coupled_->eroded_cells();
     for (std::size_t cell = 0; cell < eroded.size(); ++cell) {
       if (!eroded[cell]) continue;
+      if (!wetted_cell_[cell]) {
+        ++dry_eroded;
+        continue;
+      }
       eroded_area += cell_area_[cell];
       ++eroded_cells;
     }
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &eroded_area, 1, MPI_DOUBLE, MPI_SUM, comm_));
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &eroded_cells, 1, MPI_LONG, MPI_SUM, comm_));
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dry_eroded, 1, MPI_LONG, MPI_SUM, comm_));
+    structure.Set(sph ? "dry_open_cells" : "dry_cells_eroded", dry_eroded);
     // The centre's deflection up to the first erosion (after it the centre node may belong to a
     // petal or a disc flying off), and the largest deflection of the intact plate at the end.
     double largest_deflection = 0.0;
@@ -667,7 +777,7 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
                                   u[0] * v[1] - u[1] * v[0]);
       const std::vector<char> failed = sph_.OwnedFailed();
       for (long i = 0; i < sph_.owned_particles(); ++i)
-        if (!failed[i])
+        if (!failed[i] && part_wetted(sph_model_.part[sph_.owned_global()[i]]))
           intact_deflection = std::max(
               intact_deflection, std::abs((sph_.position(i) - sph_.reference_position(i)).dot(e3)));
       PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &intact_deflection, 1, MPI_DOUBLE, MPI_MAX, comm_));
@@ -682,7 +792,7 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
       const double e3[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
                             u[0] * v[1] - u[1] * v[0]};
       for (std::size_t cell = 0; cell < flags.size(); ++cell) {
-        if (flags[cell] > 0.5) continue;
+        if (flags[cell] > 0.5 || !wetted_cell_[cell]) continue;
         for (int i = 0; i < 12; i += 3) {
           double along = 0.0;
           for (int d = 0; d < 3; ++d)

@@ -44,6 +44,9 @@ struct CouplingOptions {
   // (docs/theory/coupling.md, "Added mass").
   WallAcceleration wall_acceleration = WallAcceleration::kAuto;
   WallPairForce pair_force = WallPairForce::kAuto;
+  // -cpl_wetted_parts: the shell parts the fluid wets (their cells carry the interface particles
+  // and make the plate); the other parts are dry, behind it. Empty: every part.
+  std::vector<std::string> wetted_parts;
 };
 
 // Reads the -cpl_* options; errors name the option and the limit. Collective.
@@ -140,10 +143,20 @@ class SceneStructure {
   PetscErrorCode CheckMeshOnPlate(MPI_Comm comm, const FluidScene& scene,
                                   const double plate_normal[3],
                                   std::vector<int>* wetted_sides) const;
-  // The cells' reference area, all ranks. Collective.
+  // The wetted cells' reference area, all ranks. Collective.
   PetscErrorCode MeshArea(double* area) const;
+  // The wetted parts (-cpl_wetted_parts, checked against the structure's parts) and each local
+  // cell's flag (wetted_cell_). After the shell's set-up. Collective.
+  PetscErrorCode MarkWettedCells(MPI_Comm comm);
+  // Whether model particle / part index `part` is wetted.
+  bool part_wetted(int part) const {
+    return part >= 0 && part < static_cast<int>(wetted_part_.size()) && wetted_part_[part];
+  }
   std::array<bool, 2> mirrored_axes_{false, false};
   std::vector<double> cell_area_;                   // reference area of each local cell
+  std::vector<char> wetted_part_;                   // per part: 1 if the fluid wets it
+  std::vector<char> wetted_cell_;                   // per local cell: 1 if its part is wetted
+  std::vector<PetscInt> cell_part_;                 // per local cell: its part's index
   std::vector<std::array<double, 3>> cell_normal_;  // its reference unit normal (e3)
   long largest_crossed_ = 0;           // the most fluid particles behind the wall in one step
   double first_erosion_time_ = 1e308;  // the fluid's time at the step that eroded the first cell

@@ -117,6 +117,10 @@ PetscErrorCode GlueInterface::Create(MPI_Comm comm, const CoupledShell& shell,
              comm, PETSC_ERR_ARG_WRONG, "GlueInterface::Create: spacing, layers or sides unset");
   PetscCall(shell.CellCorners(&vertices, &reference, &thickness));
   const std::size_t n_cells = thickness.size();
+  PetscCheck(settings.wetted_cells.empty() || settings.wetted_cells.size() == n_cells,
+             PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
+             "GlueInterface::Create: %zu wetted-cell flags for %zu cells",
+             settings.wetted_cells.size(), n_cells);
   PetscInt local_cells = static_cast<PetscInt>(n_cells), cells_before = 0;
   PetscCallMPI(MPI_Exscan(&local_cells, &cells_before, 1, MPIU_INT, MPI_SUM, comm));
   int rank_here = 0;
@@ -127,6 +131,8 @@ PetscErrorCode GlueInterface::Create(MPI_Comm comm, const CoupledShell& shell,
   const double dx = settings.spacing;
   std::size_t n_local = 0;
   for (std::size_t cell = 0; cell < n_cells; ++cell) {
+    // (a dry cell keeps its number: the table's cells are global indices of all cells)
+    if (!settings.wetted_cells.empty() && !settings.wetted_cells[cell]) continue;
     double corners[4][3];
     for (int i = 0; i < 4; ++i)
       for (int d = 0; d < 3; ++d) corners[i][d] = reference[12 * cell + 3 * i + d];

@@ -24,6 +24,9 @@ struct GlueSettings {
   int n_layers = 3;      // layers behind each wetted face (enough for the kernel support)
   // The wetted sides: +1 the side the cell normal e3 points to, -1 the other (one or both).
   std::vector<int> wetted_sides;
+  // Per local cell (CellCorners' order): 1 where the cell carries interface particles, 0 for a
+  // dry cell (a stiffener behind the wetted plate); empty: every cell is wetted.
+  std::vector<char> wetted_cells;
   double smoothing_length_factor = 1.3;  // h = eta dx, as the fluid's
   int material = 0;                      // the material of the fluid the interface faces
   double rest_density = 1000.0;          // its rest state (the interface particles' own)
@@ -50,9 +53,9 @@ class GlueInterface {
   GlueInterface(const GlueInterface&) = delete;
   GlueInterface& operator=(const GlueInterface&) = delete;
 
-  // Appends the interface particles of this rank's shell cells to *particles (kind interface,
-  // at the reference geometry, ids consecutive from first_id over the ranks in rank order) and
-  // replicates their attachment table on every rank. Collective.
+  // Appends the interface particles of this rank's wetted shell cells to *particles (kind
+  // interface, at the reference geometry, ids consecutive from first_id over the ranks in rank
+  // order) and replicates their attachment table on every rank. Collective.
   PetscErrorCode Create(MPI_Comm comm, const CoupledShell& shell, const GlueSettings& settings,
                         std::int64_t first_id, sph::Particles* particles);
 

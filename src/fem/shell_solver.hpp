@@ -242,6 +242,8 @@ class ShellSolver {
   void StartWithHalfKick() { half_first_kick_ = true; }
   // Per local cell: 1 once it has eroded (CellCorners' order).
   const std::vector<char>& eroded_cells() const { return eroded_; }
+  // Per local cell: its part's index in the settings' parts (CellCorners' order).
+  const std::vector<PetscInt>& cell_parts() const { return cell_part_; }
   // The length of the last step as the velocity update sees it: before the first step the
   // stable step, or 0 with StartWithHalfKick.
   double last_step_dt() const { return half_first_kick_ && steps_ == 0 ? 0.0 : last_step_dt_; }
