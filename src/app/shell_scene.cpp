@@ -10,6 +10,7 @@
 
 #include "app/run_loop.hpp"
 #include "app/sph_shell_model.hpp"
+#include "core/options.hpp"
 #include "core/stages.hpp"
 #include "fem/shell_output.hpp"
 #include "fem/shell_solver.hpp"
@@ -33,6 +34,12 @@ PetscErrorCode ReadShellSolverChoice(MPI_Comm comm, bool* sph) {
                               nullptr, kNames, 2, kNames[0], &choice, nullptr));
   PetscOptionsEnd();
   *sph = choice == 1;
+  // (a case file may hold both solvers' numerics: the unused ones' error says why)
+  if (*sph)
+    ExplainUnusedOptions("fem_", "the FEM shell's options are not read with -cpl_structure sph");
+  else
+    ExplainUnusedOptions("sph_shell_",
+                         "the SPH shell's options are not read with -cpl_structure fem");
   PetscFunctionReturn(0);
 }
 

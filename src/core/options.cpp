@@ -6,6 +6,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace undex {
 
@@ -111,6 +114,17 @@ PetscErrorCode CheckFiniteNumbers(MPI_Comm comm) {
   PetscFunctionReturn(0);
 }
 
+namespace {
+std::vector<std::pair<std::string, std::string>>& UnusedOptionReasons() {
+  static std::vector<std::pair<std::string, std::string>> reasons;
+  return reasons;
+}
+}  // namespace
+
+void ExplainUnusedOptions(const std::string& prefix, const std::string& reason) {
+  UnusedOptionReasons().emplace_back(prefix, reason);
+}
+
 PetscErrorCode CheckAllOptionsUsed(MPI_Comm comm) {
   PetscInt n_left = 0;
   char** names = nullptr;
@@ -144,6 +158,9 @@ PetscErrorCode CheckAllOptionsUsed(MPI_Comm comm) {
     if (!allowed) unknown = names[i];
   }
   PetscCall(PetscOptionsLeftRestore(nullptr, &n_left, &names, &values));
+  for (const auto& [prefix, reason] : UnusedOptionReasons())
+    PetscCheck(unknown.empty() || unknown.compare(0, prefix.size(), prefix) != 0, comm,
+               PETSC_ERR_USER_INPUT, "-%s is not used: %s", unknown.c_str(), reason.c_str());
   PetscCheck(unknown.empty(), comm, PETSC_ERR_USER_INPUT,
              "unknown option -%s (no module reads it; 'undex -help' lists every option)",
              unknown.c_str());

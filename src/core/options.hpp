@@ -25,6 +25,11 @@ PetscErrorCode CheckFiniteNumbers(MPI_Comm comm);
 // Fails with "unknown option -name" for the first option in the database that no module read.
 // Collective on comm.
 PetscErrorCode CheckAllOptionsUsed(MPI_Comm comm);
+// Adds a reason to CheckAllOptionsUsed's error for an unused option whose name starts with
+// `prefix` (without the dash), e.g. the other structure solver's options: "fem_" with "the FEM
+// shell's options are not read with -cpl_structure sph". Not collective (every rank registers
+// the same).
+void ExplainUnusedOptions(const std::string& prefix, const std::string& reason);
 
 // Reads a comma-separated list of names (e.g. -materials air,water). Not found leaves `names`
 // unchanged. Collective.
