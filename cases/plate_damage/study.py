@@ -12,8 +12,8 @@ load's peak pressure and the deflection its impulse.
    time, by `b`), with and without the water's radiation term: the hole at a fixed impulse with
    the peak varied, the deflection at a fixed peak with the impulse varied.
 
-    /usr/bin/python3 cases/plate_damage/study.py                 # everything (about 40 min on 2 cores)
-    /usr/bin/python3 cases/plate_damage/study.py --part surrogate # the surrogate sweeps only (minutes)
+    /usr/bin/python3 cases/plate_damage/study.py                  # everything (about 1 hour)
+    /usr/bin/python3 cases/plate_damage/study.py --part surrogate  # the surrogate only (minutes)
     /usr/bin/python3 cases/plate_damage/study.py --quick --no-docs --out DIR   # the test's size
 
 Options: --undex (the binary), --ranks, --masses, --thicknesses, --standoffs (in charge radii, run
@@ -113,7 +113,8 @@ def coupled_command(args, mass, thickness, standoff, directory):
                "-shell_part_plate_thickness", f"{thickness:g}", "-charge_standoff",
                f"{standoff:.6g}", "-water_box", f"0,{HALF_SIDE:g},0,{HALF_SIDE:g},{-depth:g},0",
                "-sph_dx", f"{args.dx:g}", "-sph_sponge_width", f"{5 * args.dx:g}",
-               "-shell_plate_cells", f"{args.cells},{args.cells}", "-end_time", f"{args.end_time:g}",
+               "-shell_plate_cells", f"{args.cells},{args.cells}",
+               "-end_time", f"{args.end_time:g}",
                "-output_interval", f"{args.end_time / 4:g}", "-output_dir", directory,
                "-progress_interval", "60"]
     if args.ranks > 1:
@@ -196,7 +197,9 @@ def keil_fit(rows):
     radius = np.array([row["hole_radius"] for row in holes])
     k = float(np.dot(scale, radius) / np.dot(scale, scale))
     ratio = radius / (k * scale)
-    return {"k": k, "runs": len(holes), "ratio_min": float(ratio.min()),
+    # and the power n of R ~ (W/d)^n by least squares in log-log (Keil's: 1/2)
+    power = float(np.polyfit(np.log(scale ** 2), np.log(radius), 1)[0]) if len(holes) > 1 else None
+    return {"k": k, "power": power, "runs": len(holes), "ratio_min": float(ratio.min()),
             "ratio_max": float(ratio.max()),
             "keil_si_over_fit": 0.0704 / k,
             "keil_imperial_over_fit": keil_imperial(1.0, 1.0) / k}
@@ -300,7 +303,8 @@ def surrogate_study(args):
     factors = [float(value) for value in args.factors.split(",")]
     mass, thickness = 0.05, 0.003
     rows = []
-    for family, impedance, base in (("water", WATER_IMPEDANCE, 1.0), ("bare", 0.0, args.bare_impulse)):
+    for family, impedance, base in (("water", WATER_IMPEDANCE, 1.0),
+                                    ("bare", 0.0, args.bare_impulse)):
         for factor in factors:
             rows.append(surrogate_run(args, family + "_peak", mass, thickness, factor, base,
                                       impedance))
@@ -361,6 +365,15 @@ def coupled_table(rows):
     return "\n".join(lines)
 
 
+FAMILY_LABELS = {"water": "radiation term", "bare": "prescribed"}
+
+
+def family_label(family):
+    """'water_peak' -> 'radiation term, peak varied' (the run directories keep the short name)."""
+    load, varied = family.split("_")
+    return f"{FAMILY_LABELS[load]}, {varied} varied"
+
+
 def surrogate_table(rows):
     lines = ["| family | a (peak) | b (impulse) | peak on the axis [GPa] | decay time [µs] | "
              "impulse on the axis [kPa s] | at 2 r0: peak [GPa], impulse [kPa s] | central hole R "
@@ -369,7 +382,8 @@ def surrogate_table(rows):
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         lines.append(
-            f"| {row['family']} | {row['peak_factor']:g} | {row['impulse_factor']:g} | "
+            f"| {family_label(row['family'])} | {row['peak_factor']:g} | "
+            f"{row['impulse_factor']:g} | "
             f"{row['peak'] / 1e9:.3g} | {1e6 * row['theta']:.3g} | {row['impulse'] / 1e3:.3g} | "
             f"{row['peak_2r0'] / 1e9:.3g}, {row['impulse_2r0'] / 1e3:.3g} | "
             f"{millimetres(row['hole_radius'])} | {row['edge_eroded_cells']} | "
@@ -401,24 +415,28 @@ def plot_coupled(rows, path):
 
     colours = {"elastic": "tab:green", "bulging": "tab:blue", "discing": "tab:orange",
                "petalling": "tab:red"}
-    figure, (left, right) = plt.subplots(1, 2, figsize=(11, 4.5))
+    figure, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
+    masses = sorted({row["mass"] for row in rows})
+    thicknesses = sorted({row["thickness"] for row in rows})
     for row in rows:
         marker = "o" if row["standoff"] == 0.0 else "s"
-        x = 1e3 * row["mass"] + (0 if row["standoff"] == 0.0 else 3.0)
-        left.scatter(x, 1e3 * row["thickness"], s=260, c=colours[row["stage"]], marker=marker,
-                     edgecolors="k")
-        label = (f"{1e3 * row['hole_radius']:.0f}" if row["hole_radius"] > 0 else
-                 f"{1e3 * row['centre_deflection_peak']:.0f}d")
-        left.annotate(label, (x, 1e3 * row["thickness"]), textcoords="offset points",
-                      xytext=(11, 6), fontsize=8)
+        x = masses.index(row["mass"]) + (0.0 if row["standoff"] == 0.0 else 0.3)
+        y = thicknesses.index(row["thickness"])
+        left.scatter(x, y, s=260, c=colours[row["stage"]], marker=marker, edgecolors="k")
+        label = (f"R {1e3 * row['hole_radius']:.0f}" if row["hole_radius"] > 0 else
+                 f"w {1e3 * row['centre_deflection_peak']:.0f}")
+        left.annotate(label, (x, y), textcoords="offset points", xytext=(-12, -20), fontsize=8)
     for stage, colour in colours.items():
         left.scatter([], [], c=colour, s=80, label=stage, edgecolors="k")
-    left.scatter([], [], c="w", marker="s", s=80, edgecolors="k", label="standoff (shifted right)")
+    left.scatter([], [], c="w", marker="s", s=80, edgecolors="k", label="3 r0 standoff")
+    left.set_xticks(range(len(masses)), [f"{1e3 * mass:g}" for mass in masses])
+    left.set_yticks(range(len(thicknesses)), [f"{1e3 * value:g}" for value in thicknesses])
+    left.set_xlim(-0.5, len(masses) - 0.2)
+    left.set_ylim(-0.6, len(thicknesses) - 0.5)
     left.set_xlabel("charge mass W [g]")
     left.set_ylabel("plate thickness d [mm]")
-    left.set_title("stage at 0.4 ms (label: hole R [mm], or centre deflection [mm] 'd')",
-                   fontsize=9)
-    left.legend(fontsize=7, loc="best")
+    left.set_title("stage at 0.4 ms; R: hole radius, w: centre deflection [mm]", fontsize=9)
+    left.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
     contact = [row for row in rows if row["standoff"] == 0.0]
     scale = np.array([math.sqrt(row["mass"] / row["thickness"]) for row in contact])
     radius = np.array([row["hole_radius"] for row in contact])
@@ -429,7 +447,7 @@ def plot_coupled(rows, path):
     fit = keil_fit(rows)
     if fit:
         right.plot(line, 1e3 * fit["k"] * line, "k:", label=f"fit R = {fit['k']:.4f} √(W/d)")
-    for beta in (1e-3, 3e-3):
+    for beta in (1.2e-3, 2e-3):
         right.plot(line, 1e3 * rn_radius_unit_beta(1.0, 1.0) * math.sqrt(beta) * line, "-",
                    alpha=0.6, label=f"Rajendran–Narasimhan, β = {beta:g}")
     right.set_xlabel("√(W/d) [√(kg/m)]")
@@ -454,15 +472,18 @@ def plot_surrogate(rows, path):
             impulse = peak_rows[0]["impulse"] / 1e3
             peaks = [row["peak"] / 1e9 for row in peak_rows]
             axes[0].plot(peaks, [1e3 * row["hole_radius"] for row in peak_rows], "o-",
-                         color=colour, label=f"{family}: hole R, I = {impulse:.3g} kPa s")
+                         color=colour,
+                         label=f"{FAMILY_LABELS[family]}: hole R, I = {impulse:.3g} kPa s")
             axes[0].plot(peaks, [1e3 * row["half_span_deflection_peak"] for row in peak_rows],
-                         "s--", color=colour, label=f"{family}: half-span deflection")
+                         "s--", color=colour,
+                         label=f"{FAMILY_LABELS[family]}: half-span deflection")
         if impulse_rows:
             impulses = [row["impulse"] / 1e3 for row in impulse_rows]
             axes[1].plot(impulses, [1e3 * row["hole_radius"] for row in impulse_rows], "o-",
-                         color=colour, label=f"{family}: hole R, P = 21 GPa")
+                         color=colour, label=f"{FAMILY_LABELS[family]}: hole R, P = 21 GPa")
             axes[1].plot(impulses, [1e3 * row["half_span_deflection_peak"] for row in impulse_rows],
-                         "s--", color=colour, label=f"{family}: half-span deflection")
+                         "s--", color=colour,
+                         label=f"{FAMILY_LABELS[family]}: half-span deflection")
     axes[0].set_xlabel("peak pressure on the axis [GPa] (impulse fixed)")
     axes[1].set_xlabel("impulse on the axis [kPa s] (peak fixed)")
     for axis in axes:
@@ -495,7 +516,8 @@ def write_doc(result):
                 f"contact runs with a hole, each within {100 * (fit['ratio_min'] - 1):+.0f}% / "
                 f"{100 * (fit['ratio_max'] - 1):+.0f}% of it; Keil's constant read in SI is "
                 f"{fit['keil_si_over_fit']:.1f} times the fitted one, read in lb, inches and feet "
-                f"{fit['keil_imperial_over_fit']:.2f} times.")
+                f"{fit['keil_imperial_over_fit']:.2f} times. A free power, R ∝ (W/d)^n, fits n "
+                f"= {fit['power']:.2f} (Keil's: 0.5).")
         plot_coupled(result["coupled"], os.path.join(IMAGES, "plate_damage_map.png"))
     if result.get("surrogate"):
         text = replace_block(text, "surrogate", surrogate_table(result["surrogate"]))
@@ -515,8 +537,9 @@ def main():
     parser.add_argument("--masses", default="0.025,0.05,0.1", help="charge masses [kg]")
     parser.add_argument("--thicknesses", default="0.002,0.004,0.008", help="plate thicknesses [m]")
     parser.add_argument("--standoffs", default="3",
-                        help="standoffs [charge radii] run at the grid's two extremes (the smallest "
-                             "charge on the thickest plate, the largest on the thinnest)")
+                        help="standoffs [charge radii] run at the grid's two extremes (the "
+                             "smallest charge on the thickest plate, the largest on the "
+                             "thinnest)")
     parser.add_argument("--dx", type=float, default=0.006, help="particle spacing [m]")
     parser.add_argument("--cells", type=int, default=40, help="shell cells per quarter side")
     parser.add_argument("--end-time", type=float, default=4e-4)
@@ -528,7 +551,8 @@ def main():
     parser.add_argument("--surrogate-cells", type=int, default=40)
     parser.add_argument("--surrogate-end-time", type=float, default=5e-4)
     parser.add_argument("--quick", action="store_true",
-                        help="the test's size: the two extremes only, to 60 us, 1 rank; the surrogate at 20 x 20 cells to 0.2 ms, "
+                        help="the test's size: the two extremes only, to 60 us, 1 rank; the "
+                             "surrogate at 20 x 20 cells to 0.2 ms, "
                              "factors 0.5, 1, 2")
     parser.add_argument("--extremes-only", action="store_true",
                         help="the coupled study's two extremes only (--quick sets it)")
