@@ -24,7 +24,7 @@ PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options) {
   PetscInt model = static_cast<PetscInt>(options->model);
   PetscInt wall_acceleration = static_cast<PetscInt>(options->wall_acceleration);
   PetscInt pair_force = static_cast<PetscInt>(options->pair_force);
-  constexpr PetscInt kMostParts = 64;
+  constexpr PetscInt kMostParts = 256;  // (one more than the most accepted: a longer list is seen)
   char* part_names[kMostParts];
   PetscInt n_part_names = kMostParts;
   PetscBool parts_given = PETSC_FALSE;
@@ -65,6 +65,9 @@ PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options) {
   PetscCheck(!parts_named || (parts_given && n_part_names > 0), comm, PETSC_ERR_USER_INPUT,
              "-cpl_wetted_parts is empty: name at least one shell part (e.g. -cpl_wetted_parts "
              "plate)");
+  PetscCheck(n_part_names < kMostParts, comm, PETSC_ERR_USER_INPUT,
+             "-cpl_wetted_parts lists %d or more parts: at most %d", (int)kMostParts,
+             (int)kMostParts - 1);
   if (parts_given) {
     options->wetted_parts.clear();
     for (PetscInt k = 0; k < n_part_names; ++k) {
