@@ -318,6 +318,10 @@ def log_slope(rows, x_key, y_key):
     """The slope of log(y) against log(x) by least squares over rows with y > 0 (two significant
     digits in the doc), or None with fewer than two."""
     points = [(row[x_key], row[y_key]) for row in rows if row[y_key] > 0.0]
+    if y_key == "half_span_deflection_peak":
+        # a plate torn at its clamps flies off: its displacement is no longer a deflection
+        points = [(row[x_key], row[y_key]) for row in rows
+                  if row[y_key] > 0.0 and row["edge_eroded_cells"] == 0]
     if len(points) < 2:
         return None
     x = np.log([point[0] for point in points])
@@ -459,6 +463,11 @@ def plot_coupled(rows, path):
     plt.close(figure)
 
 
+def intact_deflection(row):
+    """The half-span deflection [mm] of a plate not torn at its clamps (NaN, not drawn, else)."""
+    return 1e3 * row["half_span_deflection_peak"] if row["edge_eroded_cells"] == 0 else math.nan
+
+
 def plot_surrogate(rows, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -474,16 +483,17 @@ def plot_surrogate(rows, path):
             axes[0].plot(peaks, [1e3 * row["hole_radius"] for row in peak_rows], "o-",
                          color=colour,
                          label=f"{FAMILY_LABELS[family]}: hole R, I = {impulse:.3g} kPa s")
-            axes[0].plot(peaks, [1e3 * row["half_span_deflection_peak"] for row in peak_rows],
+            axes[0].plot(peaks, [intact_deflection(row) for row in peak_rows],
                          "s--", color=colour,
                          label=f"{FAMILY_LABELS[family]}: half-span deflection")
         if impulse_rows:
             impulses = [row["impulse"] / 1e3 for row in impulse_rows]
             axes[1].plot(impulses, [1e3 * row["hole_radius"] for row in impulse_rows], "o-",
                          color=colour, label=f"{FAMILY_LABELS[family]}: hole R, P = 21 GPa")
-            axes[1].plot(impulses, [1e3 * row["half_span_deflection_peak"] for row in impulse_rows],
+            axes[1].plot(impulses, [intact_deflection(row) for row in impulse_rows],
                          "s--", color=colour,
                          label=f"{FAMILY_LABELS[family]}: half-span deflection")
+    axes[0].set_title("deflection drawn for plates not torn at the clamps", fontsize=9)
     axes[0].set_xlabel("peak pressure on the axis [GPa] (impulse fixed)")
     axes[1].set_xlabel("impulse on the axis [kPa s] (peak fixed)")
     for axis in axes:
@@ -536,7 +546,7 @@ def main():
     parser.add_argument("--part", default="all", choices=("all", "coupled", "surrogate"))
     parser.add_argument("--masses", default="0.025,0.05,0.1", help="charge masses [kg]")
     parser.add_argument("--thicknesses", default="0.002,0.004,0.008", help="plate thicknesses [m]")
-    parser.add_argument("--standoffs", default="3",
+    parser.add_argument("--standoffs", default="3,6",
                         help="standoffs [charge radii] run at the grid's two extremes (the "
                              "smallest charge on the thickest plate, the largest on the "
                              "thinnest)")
@@ -549,7 +559,7 @@ def main():
                         help="the impulse factor b about which the surrogate without the radiation "
                              "term is run")
     parser.add_argument("--surrogate-cells", type=int, default=40)
-    parser.add_argument("--surrogate-end-time", type=float, default=5e-4)
+    parser.add_argument("--surrogate-end-time", type=float, default=1e-3)
     parser.add_argument("--quick", action="store_true",
                         help="the test's size: the two extremes only, to 60 us, 1 rank; the "
                              "surrogate at 20 x 20 cells to 0.2 ms, "
@@ -564,7 +574,7 @@ def main():
     if args.quick:
         args.end_time, args.ranks = 6e-5, 1
         args.surrogate_cells, args.surrogate_end_time = 20, 2e-4
-        args.extremes_only, args.factors = True, "0.5,1,2"
+        args.extremes_only, args.factors, args.standoffs = True, "0.5,1,2", "3"
     os.makedirs(args.out, exist_ok=True)
     result_path = os.path.join(args.out, "study.json")
     result = {}
