@@ -424,7 +424,7 @@ def plot_coupled(rows, path):
     thicknesses = sorted({row["thickness"] for row in rows})
     for row in rows:
         marker = "o" if row["standoff"] == 0.0 else "s"
-        x = masses.index(row["mass"]) + (0.0 if row["standoff"] == 0.0 else 0.3)
+        x = masses.index(row["mass"]) + 0.09 * row["standoff_radii"]
         y = thicknesses.index(row["thickness"])
         left.scatter(x, y, s=260, c=colours[row["stage"]], marker=marker, edgecolors="k")
         label = (f"R {1e3 * row['hole_radius']:.0f}" if row["hole_radius"] > 0 else
@@ -432,10 +432,11 @@ def plot_coupled(rows, path):
         left.annotate(label, (x, y), textcoords="offset points", xytext=(-12, -20), fontsize=8)
     for stage, colour in colours.items():
         left.scatter([], [], c=colour, s=80, label=stage, edgecolors="k")
-    left.scatter([], [], c="w", marker="s", s=80, edgecolors="k", label="3 r0 standoff")
+    left.scatter([], [], c="w", marker="s", s=80, edgecolors="k",
+                 label="standoff (right: 3, 6 r0)")
     left.set_xticks(range(len(masses)), [f"{1e3 * mass:g}" for mass in masses])
     left.set_yticks(range(len(thicknesses)), [f"{1e3 * value:g}" for value in thicknesses])
-    left.set_xlim(-0.5, len(masses) - 0.2)
+    left.set_xlim(-0.5, len(masses) - 0.1)
     left.set_ylim(-0.6, len(thicknesses) - 0.5)
     left.set_xlabel("charge mass W [g]")
     left.set_ylabel("plate thickness d [mm]")
