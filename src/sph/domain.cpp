@@ -235,7 +235,9 @@ PetscErrorCode Domain::ApplyBoundaries(Particles* particles, Budget* lost,
         kept.reserve(n);
         for (std::size_t k = 0; k < i; ++k) kept.push_back(k);
       }
-      if (lost) {
+      // (an interface particle belongs to its structure, which keeps its mass, momentum and
+      // energy: the fluid's budgets never held its own, so its leaving loses nothing)
+      if (lost && !particles->is_interface(i)) {
         const double mass = particles->mass[i];
         const double velocity_vector[3] = {particles->vx[i], particles->vy[i], particles->vz[i]};
         double speed_squared = 0.0;
