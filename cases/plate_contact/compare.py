@@ -2,14 +2,15 @@
 """SPH-FEM against full SPH on the contact case, side by side (docs/comparison.md).
 
     /usr/bin/python3 cases/plate_contact/compare.py [--levels 6,4] [--ranks 2] [--undex build/undex]
-                                                    [--reuse]
+                                                    [--reuse] [--out out] [--doc docs/comparison.md]
+                                                    [--end-time T]
 
 Runs cases/plate_contact/case.yaml with -cpl_structure fem and with -cpl_structure sph at each
 particle spacing (the plate's cells, or the SPH shell's particles at their vertices, about 5/6 of
 the spacing, as run.py), each under /usr/bin/time for its memory, into out/compare_<model>_<dx>mm/
 (--reuse skips a run whose summary.json is there). Then writes the figures into docs/images/
 (comparison_*.png: the mean wall pressure, the centre deflection, the energy partition, the
-plate's damage at the same four times) and the generated part of docs/comparison.md (between its
+plate's damage at four times of the run) and the generated part of docs/comparison.md (between its
 markers; the text around them is kept): the table of hole radius, petals, damage stage, first
 failure, deflections, peak wall pressure, energy balance, leakage, wall time and memory."""
 import argparse
@@ -40,7 +41,7 @@ PLATE_AREA = 0.04  # the quarter model's wetted area [m^2]
 def run_case(args, model, level):
     dx = 1e-3 * level
     cells = int(round(0.2 / (0.8333 * dx)))
-    out = os.path.join(ROOT, "out", f"compare_{model}_{level:g}mm")
+    out = os.path.join(args.out, f"compare_{model}_{level:g}mm")
     if args.reuse and os.path.exists(os.path.join(out, "summary.json")):
         return out
     shutil.rmtree(out, ignore_errors=True)
@@ -50,6 +51,8 @@ def run_case(args, model, level):
                "-options_file", os.path.join(HERE, "case.yaml"), "-sph_dx", str(dx),
                "-sph_sponge_width", str(5 * dx), "-shell_plate_cells", f"{cells},{cells}",
                "-cpl_structure", model, "-output_dir", out, "-progress_interval", "60"]
+    if args.end_time:
+        command += ["-end_time", str(args.end_time), "-output_interval", str(args.end_time / 4)]
     print(" ".join(command), flush=True)
     subprocess.run(command, check=True)
     return out
@@ -159,7 +162,12 @@ def main():
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--undex", default=os.path.join(ROOT, "build", "undex"))
     parser.add_argument("--reuse", action="store_true", help="keep runs already done")
-    parser.add_argument("--doc", default=os.path.join(ROOT, "docs", "comparison.md"))
+    parser.add_argument("--doc", default=os.path.join(ROOT, "docs", "comparison.md"),
+                        help="the page to write (its figures go to images/ beside it)")
+    parser.add_argument("--out", default=os.path.join(ROOT, "out"),
+                        help="where the runs' directories go")
+    parser.add_argument("--end-time", type=float, default=0.0,
+                        help="end the runs here (s; 0: the case's 0.4 ms)")
     args = parser.parse_args()
     levels = [float(value) for value in args.levels.split(",")]
     runs = {}
@@ -182,7 +190,8 @@ def main():
                  f"![centre deflection]({relative['deflection']})",
                  f"![energy partition]({relative['energy']})", "",
                  "Damage (D, the largest over the points; eroded cells and the SPH shell's "
-                 "cells with a failed corner left out) at 0, 0.14, 0.26 and 0.4 ms:", ""]
+                 "cells with a failed corner left out) at four times of the run (in the titles):",
+                 ""]
     for level in levels:
         for model, name in MODELS:
             generated.append(f"{name}, {level:g} mm:\n\n"
