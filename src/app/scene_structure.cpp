@@ -396,18 +396,12 @@ PetscErrorCode SceneStructure::Attach(sph::FluidSolver* fluid, bool restarted) {
 
 double SceneStructure::MaxStep() const {
   if (options_.model == StructureModel::kRigid) return std::numeric_limits<double>::infinity();
-  const double step =
-      options_.model == StructureModel::kSph ? sph_.time_step() : shell_.time_step();
-  return static_cast<double>(options_.subcycle) * step;
+  return static_cast<double>(options_.subcycle) * coupled_->time_step();
 }
 
 bool SceneStructure::wall_pairs_along_normal() const {
   return options_.pair_force == WallPairForce::kNormal ||
          (options_.pair_force == WallPairForce::kAuto && options_.model == StructureModel::kSph);
-}
-
-double SceneStructure::structure_mass() const {
-  return options_.model == StructureModel::kSph ? sph_.total_mass() : shell_.total_mass();
 }
 
 io::FieldWriter::CompanionGrid SceneStructure::FieldGrid(std::function<double()> time) const {
@@ -436,8 +430,7 @@ PetscErrorCode SceneStructure::StructureSums(const sph::FluidSolver& fluid,
   PetscFunctionBeginUser;
   PetscCall(InterfaceForce(fluid, force));
   *shell_momentum = {0.0, 0.0, 0.0};
-  if (options_.model == StructureModel::kFem) PetscCall(shell_.Momentum(shell_momentum));
-  if (options_.model == StructureModel::kSph) PetscCall(sph_.Momentum(shell_momentum));
+  if (moving()) PetscCall(coupled_->Momentum(shell_momentum));
   PetscFunctionReturn(0);
 }
 
@@ -480,12 +473,10 @@ PetscErrorCode SceneStructure::Record(const sph::FluidSolver& fluid) {
   PetscCall(StructureSums(fluid, &force, &shell_momentum));
   double mean_velocity = 0.0, monitor = 0.0, time = fluid.time();
   if (moving()) {
-    mean_velocity = shell_momentum[2] / structure_mass();
+    mean_velocity = shell_momentum[2] / coupled_->total_mass();
     // The shell's velocity is v^(n+1/2): recorded at the half step.
     time -= 0.5 * coupled_->last_step_dt();
-    const std::vector<std::array<double, 3>>& history = options_.model == StructureModel::kSph
-                                                            ? sph_.monitor_displacements()
-                                                            : shell_.monitor_displacements();
+    const std::vector<std::array<double, 3>>& history = coupled_->monitor_displacements();
     if (!history.empty()) monitor = history.back()[2];
   }
   largest_crossed_ = std::max(largest_crossed_, fluid.crossed_wall());
@@ -878,7 +869,8 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
         .Set("arrival_time", wave.arrival_time)
         .Set("wall_pressure_ratio", peak_force / area_ / (2.0 * wave.peak_pressure));
     if (moving()) {
-      analytic::TaylorPlate theory{wave.peak_pressure, wave.decay_time, structure_mass() / area_,
+      analytic::TaylorPlate theory{wave.peak_pressure, wave.decay_time,
+                                   coupled_->total_mass() / area_,
                                    wave.density * wave.sound_speed + wave.backing_impedance};
       // The plate's velocity peaks where the pressure on it has fallen back to the ambient (the
       // water cavitates, the plate coasts): the first time after the force's peak at which the

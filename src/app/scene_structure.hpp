@@ -116,7 +116,6 @@ class SceneStructure {
                                std::array<double, 3>* shell_momentum) const;
   // The FEM or the SPH shell (not a rigid wall).
   bool moving() const { return options_.model != StructureModel::kRigid; }
-  double structure_mass() const;
   // The SPH shell's fracture figures in the coupled summary (hole from the failed particles).
   PetscErrorCode SphFractureFigures(io::Json* structure, long* n_failed, double* hole_area) const;
 

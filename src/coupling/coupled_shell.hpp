@@ -5,6 +5,7 @@
 #pragma once
 #include <petscsys.h>
 
+#include <array>
 #include <vector>
 
 #include "fem/shell_solver.hpp"
@@ -37,6 +38,14 @@ class CoupledShell {
   virtual double last_step_dt() const = 0;
   // Per local cell: 1 once the fluid may pass it (eroded; for the SPH shell, a failed corner).
   virtual const std::vector<char>& eroded_cells() const = 0;
+  // The step the structure takes (its stable step, or the one fixed by option).
+  virtual double time_step() const = 0;
+  // The structure's mass, global.
+  virtual double total_mass() const = 0;
+  // The translational momentum (v^(n+1/2) after a step), global. Collective.
+  virtual PetscErrorCode Momentum(std::array<double, 3>* momentum) const = 0;
+  // The monitor point's displacement after each step.
+  virtual const std::vector<std::array<double, 3>>& monitor_displacements() const = 0;
 };
 
 // The FEM shell as the glue sees it.
@@ -62,6 +71,14 @@ class FemCoupledShell : public CoupledShell {
   }
   double last_step_dt() const override { return shell_->last_step_dt(); }
   const std::vector<char>& eroded_cells() const override { return shell_->eroded_cells(); }
+  double time_step() const override { return shell_->time_step(); }
+  double total_mass() const override { return shell_->total_mass(); }
+  PetscErrorCode Momentum(std::array<double, 3>* momentum) const override {
+    return shell_->Momentum(momentum);
+  }
+  const std::vector<std::array<double, 3>>& monitor_displacements() const override {
+    return shell_->monitor_displacements();
+  }
 
  private:
   fem::ShellSolver* shell_;

@@ -26,6 +26,14 @@ class SphCoupledShell : public CoupledShell {
   PetscErrorCode Advance(double dt, PetscInt max_substeps) override;
   double last_step_dt() const override { return solver_->last_step_dt(); }
   const std::vector<char>& eroded_cells() const override { return open_; }
+  double time_step() const override { return solver_->time_step(); }
+  double total_mass() const override { return solver_->total_mass(); }
+  PetscErrorCode Momentum(std::array<double, 3>* momentum) const override {
+    return solver_->Momentum(momentum);
+  }
+  const std::vector<std::array<double, 3>>& monitor_displacements() const override {
+    return solver_->monitor_displacements();
+  }
 
   // The local cells' model indices (CellCorners' order).
   const std::vector<long>& local_cells() const { return local_cells_; }
