@@ -61,3 +61,33 @@ def run_killed_and_restarted(args, n_ranks, options, base, kill_after_checkpoint
     if step_a != step_b or time_a != time_b:
         different.append(f"step/time ({step_a}, {time_a!r}) vs ({step_b}, {time_b!r})")
     return whole, killed, different
+
+
+# Taylor's plate at three decay times (psi = 0.5, 2, 10), each at two resolutions in particles
+# per wave length c theta (docs/theory/coupling.md, "Tests").
+TAYLOR_SERIES = ((2.65e-5, (20, 40)), (1.06e-4, (20, 40)), (5.3e-4, (40, 80)))
+
+
+def taylor_series_ok(run_at):
+    """Runs the series through run_at(decay_time, n) -> summary.json and checks it: at the finer
+    resolution v_max within 5% of Taylor's and closer than at the coarser, t_peak within 10%; in
+    every run the coupled momentum to 1e-10 and the coupled energy within 1%."""
+    ok = True
+    for decay_time, resolutions in TAYLOR_SERIES:
+        errors = []
+        for n in resolutions:
+            summary = run_at(decay_time, n)
+            taylor = summary["figures"]["taylor"]
+            coupled = summary["budgets"]["coupled"]
+            errors.append(taylor["v_max_error"])
+            t_error = taylor["t_peak"] / taylor["t_peak_taylor"] - 1.0
+            print(f"psi = {taylor['psi']:.3g}, c theta / {n}: v_max {taylor['v_max']:.4f} m/s, "
+                  f"Taylor {taylor['v_max_taylor']:.4f} m/s ({100 * taylor['v_max_error']:+.2f}%);"
+                  f" t_peak {100 * t_error:+.1f}%; momentum "
+                  f"{coupled['momentum_error_relative']:.1e}, energy "
+                  f"{coupled['largest_energy_change_relative']:.1e}")
+            ok &= coupled["momentum_error_relative"] < 1e-10
+            ok &= coupled["largest_energy_change_relative"] < 1e-2
+        ok &= abs(errors[-1]) < 0.05 and abs(errors[-1]) < abs(errors[0])
+        ok &= abs(t_error) < 0.10
+    return ok

@@ -23,7 +23,7 @@ import sys
 
 import numpy as np
 
-from _scenario_common import parse_arguments, run_undex
+from _scenario_common import parse_arguments, run_undex, taylor_series_ok
 
 args = parse_arguments()
 WATER_SOUND_SPEED = 1480.0  # about that of the water at rest: the spacing is c theta / n
@@ -42,24 +42,10 @@ def run(name, options, n_ranks=1):
 
 ok = True
 # 1. and 2.
-for decay_time, resolutions in ((2.65e-5, (20, 40)), (1.06e-4, (20, 40)), (5.3e-4, (40, 80))):
-    errors = []
-    for n in resolutions:
-        dx = WATER_SOUND_SPEED * decay_time / n
-        summary, _ = run(f"taylor_{decay_time:g}_{n}",
-                         ["-wave_decay_time", str(decay_time), "-sph_dx", str(dx)])
-        taylor = summary["figures"]["taylor"]
-        coupled = summary["budgets"]["coupled"]
-        errors.append(taylor["v_max_error"])
-        t_error = taylor["t_peak"] / taylor["t_peak_taylor"] - 1.0
-        print(f"psi = {taylor['psi']:.3g}, c theta / {n}: v_max {taylor['v_max']:.4f} m/s, "
-              f"Taylor {taylor['v_max_taylor']:.4f} m/s ({100 * taylor['v_max_error']:+.2f}%); "
-              f"t_peak {100 * t_error:+.1f}%; momentum {coupled['momentum_error_relative']:.1e}, "
-              f"energy {coupled['largest_energy_change_relative']:.1e}")
-        ok &= coupled["momentum_error_relative"] < 1e-10
-        ok &= coupled["largest_energy_change_relative"] < 1e-2
-    ok &= abs(errors[-1]) < 0.05 and abs(errors[-1]) < abs(errors[0])
-    ok &= abs(t_error) < 0.10
+ok &= taylor_series_ok(
+    lambda decay_time, n: run(f"taylor_{decay_time:g}_{n}",
+                              ["-wave_decay_time", str(decay_time),
+                               "-sph_dx", str(WATER_SOUND_SPEED * decay_time / n)])[0])
 
 # 3.
 dx = WATER_SOUND_SPEED * 1e-4 / 80
