@@ -1,6 +1,7 @@
 """Helpers shared by the scenario tests: run undex (optionally under mpiexec) and read its
 checkpoint.h5 particle arrays."""
 import argparse
+import json
 import os
 import shutil
 import subprocess
@@ -26,6 +27,20 @@ def run_undex(args, n_ranks, options, expect_success=True, timeout=600):
         print(proc.stdout[-4000:], proc.stderr[-4000:])
         sys.exit(1)
     return proc
+
+
+def run_case(args, name, options, n_ranks=1):
+    """Runs undex with `options` into the fresh directory NAME (absolute, under the working
+    directory) and returns its summary.json and structure.csv (None where the run has no
+    structure)."""
+    directory = os.path.abspath(name)
+    shutil.rmtree(directory, ignore_errors=True)
+    run_undex(args, n_ranks, options + ["-output_dir", directory])
+    with open(os.path.join(directory, "summary.json")) as handle:
+        summary = json.load(handle)
+    path = os.path.join(directory, "structure.csv")
+    history = (np.genfromtxt(path, delimiter=",", names=True) if os.path.exists(path) else None)
+    return summary, history
 
 
 def read_particles(directory):

@@ -23,15 +23,13 @@ SPH shell: normal flux").
    plate under the contact charge held back by the water behind it (centre deflection at 0.1 ms
    below 0.6 of the void-backed plate's; measured 0.38, the FEM shell's 0.37), none crossing.
 """
-import json
 import math
 import os
-import shutil
 import sys
 
 import numpy as np
 
-from _scenario_common import parse_arguments, run_undex, taylor_series_ok
+from _scenario_common import parse_arguments, run_case, taylor_series_ok
 
 args = parse_arguments()
 WATER_SOUND_SPEED = 1480.0  # about that of the water at rest: the spacing is c theta / n
@@ -39,18 +37,8 @@ THICKNESS = 0.01  # the scene's plate
 COLUMN = 4  # the scene's default column width in particles
 
 
-def read(directory):
-    with open(os.path.join(directory, "summary.json")) as handle:
-        summary = json.load(handle)
-    history = np.genfromtxt(os.path.join(directory, "structure.csv"), delimiter=",", names=True)
-    return summary, history
-
-
 def run(name, options, n_ranks=1):
-    directory = os.path.abspath(name)
-    shutil.rmtree(directory, ignore_errors=True)
-    run_undex(args, n_ranks, options + ["-cpl_structure", "sph", "-output_dir", directory])
-    return read(directory)
+    return run_case(args, name, options + ["-cpl_structure", "sph"], n_ranks)
 
 
 def wave(name, dx, options, n_ranks=1):

@@ -15,14 +15,12 @@ held by -shell_bc_<set> as the scene holds the built-in plate's edges).
 3. The SPH shell (-cpl_structure sph, failure off) on the first mesh: its history is that of the
    SPH shell on the built-in plate to 1e-9 (measured 4.4e-12), no particle crossing.
 """
-import json
 import os
-import shutil
 import sys
 
 import numpy as np
 
-from _scenario_common import parse_arguments, run_undex
+from _scenario_common import parse_arguments, run_case
 
 args = parse_arguments()
 case = os.path.join(args.source_dir, "cases", "plate_contact", "case.yaml")
@@ -62,13 +60,7 @@ def write_mesh(path, n=24, size=0.2, z=0.0015, reverse=False):
 
 
 def run(name, options):
-    directory = os.path.abspath(name)
-    shutil.rmtree(directory, ignore_errors=True)
-    run_undex(args, 1, small + options + ["-output_dir", directory])
-    with open(os.path.join(directory, "summary.json")) as handle:
-        summary = json.load(handle)
-    history = np.genfromtxt(os.path.join(directory, "structure.csv"), delimiter=",", names=True)
-    return summary, history
+    return run_case(args, name, small + options)
 
 
 def difference(history, reference):
@@ -102,13 +94,7 @@ sph_small.remove("0")
 
 
 def run_sph(name, options):
-    directory = os.path.abspath(name)
-    shutil.rmtree(directory, ignore_errors=True)
-    run_undex(args, 1, sph_small + sph + options + ["-output_dir", directory])
-    with open(os.path.join(directory, "summary.json")) as handle:
-        summary = json.load(handle)
-    return summary, np.genfromtxt(os.path.join(directory, "structure.csv"), delimiter=",",
-                                  names=True)
+    return run_case(args, name, sph_small + sph + options)
 
 
 _, sph_builtin = run_sph("gmsh_sph_builtin", [])

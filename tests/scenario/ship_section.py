@@ -12,15 +12,13 @@ wetted part; bilge, side, deck and the double bottom are dry).
 4. 1 and 2 ranks (the section's cells and the fluid partitioned differently) give the same
    structure history to 1e-10.
 """
-import json
 import os
-import shutil
 import subprocess
 import sys
 
 import numpy as np
 
-from _scenario_common import parse_arguments, run_undex
+from _scenario_common import parse_arguments, run_case
 
 args = parse_arguments()
 case_dir = os.path.join(args.source_dir, "cases", "ship_section")
@@ -33,12 +31,7 @@ subprocess.run(["gmsh", "-2", "-format", "msh22", "-setnumber", "cell", "0.02",
 
 
 def run(name, options, n_ranks=1):
-    directory = os.path.abspath(name)
-    shutil.rmtree(directory, ignore_errors=True)
-    run_undex(args, n_ranks, options + small + ["-output_dir", directory])
-    with open(os.path.join(directory, "summary.json")) as handle:
-        summary = json.load(handle)
-    history = np.genfromtxt(os.path.join(directory, "structure.csv"), delimiter=",", names=True)
+    summary, history = run_case(args, name, options + small, n_ranks)
     return summary["figures"]["structure"], summary["budgets"]["coupled"], history
 
 

@@ -12,13 +12,11 @@ bare plate of cases/plate_contact on the same 20 x 20 cells.
 4. A stiffener over the charge holds the plate: the centre deflects less than 0.6 times the bare
    plate's (measured 0.40).
 """
-import json
 import os
-import shutil
 import subprocess
 import sys
 
-from _scenario_common import parse_arguments, run_undex
+from _scenario_common import parse_arguments, run_case
 
 args = parse_arguments()
 case_dir = os.path.join(args.source_dir, "cases", "stiffened_plate")
@@ -36,11 +34,7 @@ def mesh(name, under_stiffener):
 
 
 def run(name, options):
-    directory = os.path.abspath(name)
-    shutil.rmtree(directory, ignore_errors=True)
-    run_undex(args, 1, options + small + ["-output_dir", directory])
-    with open(os.path.join(directory, "summary.json")) as handle:
-        summary = json.load(handle)
+    summary, _ = run_case(args, name, options + small)
     return summary["figures"]["structure"], summary["budgets"]["coupled"]
 
 
