@@ -4,6 +4,7 @@
 run for a fixed number of steps on 1 and 2 ranks: docs/performance.md, "SPH shell".
 
     /usr/bin/python3 bench/sph_shell_step.py [--undex build/undex] [--steps 100] [--ranks 1,2]
+        [--options "-sph_shell_gradient quadratic"]
 
 From each run's summary.json: the stage `structure` (the shell's steps, the largest over the ranks)
 over particles x steps, and the plastic strain reached (to show the points were plastic)."""
@@ -25,10 +26,11 @@ def main():
     parser.add_argument("--steps", type=int, default=100)
     parser.add_argument("--ranks", default="1,2")
     parser.add_argument("--cells", type=int, default=199)
+    parser.add_argument("--options", default="", help="more undex options, one string")
     args = parser.parse_args()
     print("| ranks | particles | steps | structure stage [s] | µs per particle-step | "
-          "max plastic strain |")
-    print("|---|---|---|---|---|---|")
+          "time step [s] | max plastic strain |")
+    print("|---|---|---|---|---|---|---|")
     for n_ranks in [int(r) for r in args.ranks.split(",")]:
         with tempfile.TemporaryDirectory() as out:
             command = ["mpiexec", "-n", str(n_ranks), "--oversubscribe", args.undex, "-scene",
@@ -38,6 +40,7 @@ def main():
                        "-output_dir", out]
             for edge in ("xmin", "xmax", "ymin", "ymax"):
                 command += [f"-shell_bc_edge_{edge}", "clamped"]
+            command += args.options.split()
             subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
             summary = json.load(open(os.path.join(out, "summary.json")))
         figures = summary["figures"]["structure"]
@@ -46,7 +49,7 @@ def main():
         print(f"| {n_ranks} | {particles} | {steps} | {seconds:.2f} | "
               f"{1e6 * seconds * n_ranks / (particles * steps):.2f} (x ranks) / "
               f"{1e6 * seconds / (particles * steps):.2f} (wall) | "
-              f"{figures['max_plastic_strain']:.3g} |")
+              f"{figures['time_step']:.3g} | {figures['max_plastic_strain']:.3g} |")
 
 
 if __name__ == "__main__":

@@ -306,6 +306,14 @@ PetscErrorCode ReadSphShellNumerics(MPI_Comm comm, const fem::ShellSettings& set
                              "fraction of its stress points (0: never)",
                              nullptr, numerics->failure_fraction, &numerics->failure_fraction,
                              nullptr));
+  static const char* const kGradientNames[] = {"corrected", "quadratic"};
+  PetscInt gradient = numerics->quadratic_gradients ? 1 : 0;
+  PetscCall(PetscOptionsEList("-gradient",
+                              "Gradient vectors: corrected (exact for linear fields) or quadratic "
+                              "(the quadratic fit's, exact for quadratic fields at edges too)",
+                              nullptr, kGradientNames, 2, kGradientNames[gradient], &gradient,
+                              nullptr));
+  numerics->quadratic_gradients = gradient == 1;
   PetscOptionsEnd();
   PetscCheck(numerics->failure_fraction >= 0.0 && numerics->failure_fraction <= 1.0, comm,
              PETSC_ERR_USER_INPUT,

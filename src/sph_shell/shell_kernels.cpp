@@ -1,6 +1,7 @@
 // The SPH shell's pure kernels; see shell_kernels.hpp.
 #include "sph_shell/shell_kernels.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace undex::sph_shell {
@@ -36,6 +37,69 @@ bool CorrectedGradients(const Vector3& e1, const Vector3& e2, int n, const Vecto
     const Eigen::Vector2d offset(offsets[j].dot(e1), offsets[j].dot(e2));
     const Eigen::Vector2d corrected = areas[j] * (inverse * (-gradient_factors[j] * offset));
     g[j] = corrected[0] * e1 + corrected[1] * e2;
+  }
+  return true;
+}
+
+bool QuadraticFitGradients(const Vector3& e1, const Vector3& e2, int n, const Vector3* offsets,
+                           const double* weights, Vector3* q) {
+  // Plain loops, not Eigen's 5 x 5 types: Eigen sums such unaligned fixed-size objects in an
+  // order set by their addresses at run time, and a restart must reproduce every rounding.
+  constexpr int kBasis = 5;
+  // The basis (x, y, x^2/2, x y, y^2/2) in coordinates scaled by the farthest neighbour, so
+  // that the moment matrix is of order one.
+  double reach = 0.0;
+  for (int j = 0; j < n; ++j) reach = std::max(reach, offsets[j].norm());
+  if (!(reach > 0.0)) return false;
+  auto basis = [&](const Vector3& offset, double* p) {
+    const double x = offset.dot(e1) / reach, y = offset.dot(e2) / reach;
+    p[0] = x;
+    p[1] = y;
+    p[2] = 0.5 * x * x;
+    p[3] = x * y;
+    p[4] = 0.5 * y * y;
+  };
+  double moment[kBasis][kBasis] = {};
+  double p[kBasis];
+  for (int j = 0; j < n; ++j) {
+    basis(offsets[j], p);
+    for (int a = 0; a < kBasis; ++a)
+      for (int b = 0; b < kBasis; ++b) moment[a][b] += weights[j] * p[a] * p[b];
+  }
+  // Cholesky M = L L^T; determined where every pivot stays above 1e-8 of the largest diagonal
+  // (a single column of neighbours makes x and x^2/2 proportional: a zero pivot up to
+  // round-off).
+  double largest = 0.0;
+  for (int a = 0; a < kBasis; ++a) largest = std::max(largest, moment[a][a]);
+  if (!(largest > 0.0)) return false;
+  double lower[kBasis][kBasis] = {};
+  for (int a = 0; a < kBasis; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      double sum = moment[a][b];
+      for (int c = 0; c < b; ++c) sum -= lower[a][c] * lower[b][c];
+      if (a == b) {
+        if (!(sum > 1e-8 * largest)) return false;
+        lower[a][a] = std::sqrt(sum);
+      } else {
+        lower[a][b] = sum / lower[b][b];
+      }
+    }
+  }
+  // The gradient coefficients of the fit: c = M^-1 w_J p_J, its first two components.
+  for (int j = 0; j < n; ++j) {
+    basis(offsets[j], p);
+    double c[kBasis];
+    for (int a = 0; a < kBasis; ++a) {
+      double sum = weights[j] * p[a];
+      for (int b = 0; b < a; ++b) sum -= lower[a][b] * c[b];
+      c[a] = sum / lower[a][a];
+    }
+    for (int a = kBasis - 1; a >= 0; --a) {
+      double sum = c[a];
+      for (int b = a + 1; b < kBasis; ++b) sum -= lower[b][a] * c[b];
+      c[a] = sum / lower[a][a];
+    }
+    q[j] = (c[0] * e1 + c[1] * e2) / reach;
   }
   return true;
 }

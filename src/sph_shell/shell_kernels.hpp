@@ -29,6 +29,18 @@ double ShellKernelGradientFactor(double r, double h);
 bool CorrectedGradients(const Vector3& e1, const Vector3& e2, int n, const Vector3* offsets,
                         const double* areas, const double* gradient_factors, Vector3* g);
 
+// Second-order gradient vectors of particle I: the gradient part of the weighted least-squares
+// fit, through I, of a quadratic in the tangent coordinates (moving least squares with a
+// quadratic basis; Liu, Jun & Zhang 1995, IJNMF 20; Belytschko et al. 1996, CMAME 139),
+//   min sum_J w_J |f_J - f_I - B X~_IJ - 1/2 X~_IJ^T H X~_IJ|^2,
+// written as B = sum_J (f_J - f_I) (x) q_IJ; exact for every field quadratic in the tangent
+// plane, at a one-sided support (an edge, a corner) too, where the corrected gradient is exact
+// for linear fields only. Returns false (q untouched) where the five coefficients are not
+// determined by the neighbours (a single column of them along a direction: a slope and a
+// curvature look alike).
+bool QuadraticFitGradients(const Vector3& e1, const Vector3& e2, int n, const Vector3* offsets,
+                           const double* weights, Vector3* q);
+
 // The co-rotational frame of a particle: columns (e^1, e^2, n) with n the director and e^1, e^2
 // the reference tangents e1, e2 carried by the in-plane polar rotation of the mid-surface
 // gradient (a_a = F e_a projected on the plane normal to n; the 2D polar decomposition's angle).
@@ -72,8 +84,9 @@ inline void AddPairForce(double area_i, const MatrixView& resultant_i, const Mat
 
 // The zero-energy-mode control of a pair (after Ganzenmueller 2015, CMAME 286): the separation
 // that the two particles' mean gradient predicts, (F_I + F_J)/2 X_IJ, against the actual one
-// x_J - x_I; zero for every field quadratic in X. I gets -stiffness * (predicted - actual) (the
-// director likewise with Fn and n_J - n_I), J the opposite.
+// x_J - x_I; zero for every field quadratic in X where both gradients are exact for it (the
+// particles' gradients of QuadraticFitGradients: at edges too). I gets -stiffness * (predicted -
+// actual) (the director likewise with Fn and n_J - n_I), J the opposite.
 inline Vector3 ModeControlDefect(const MatrixView& gradient_i, const MatrixView& gradient_j,
                                  const Vector3& reference_offset, const Vector3& actual_offset) {
   return 0.5 * (gradient_i + gradient_j) * reference_offset - actual_offset;

@@ -137,11 +137,17 @@ PetscErrorCode SphShellSolver::Setup(MPI_Comm comm, const ShellModel& model,
       if (!model.point_moment.empty()) point_moment_[3 * i + d] = model.point_moment[3 * g + d];
       if (!model.velocity.empty()) velocity_[3 * i + d] = model.velocity[3 * g + d];
     }
-    // The stable step: the plate wave crossing the distance to the nearest neighbour.
+    // The stable step: the plate wave crossing the distance to the nearest neighbour and, with
+    // quadratic gradients, the membrane operator's largest frequency bounded from the particle's
+    // gradient vectors (the fit's vectors at an edge are larger than the corrected ones; fully
+    // held particles do not move).
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k)
       nearest = std::min(nearest, offsets_[k].norm());
     min_time = std::min(min_time, nearest / materials::ElasticWaveSpeed(part.material));
+    if (numerics.quadratic_gradients && (fixed_[i] & 7u) != 7u)
+      min_time = std::min(
+          min_time, 2.0 / (materials::ElasticWaveSpeed(part.material) * MembraneFrequencyBound(i)));
   }
   PetscCallMPI(MPI_Allreduce(&local_mass, &total_mass_, 1, MPI_DOUBLE, MPI_SUM, comm_));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &min_time, 1, MPI_DOUBLE, MPI_MIN, comm_));
@@ -346,6 +352,7 @@ PetscErrorCode SphShellSolver::BuildNeighbours(const ShellModel& model) {
   neighbours_.clear();
   offsets_.clear();
   mode_weight_.clear();
+  fit_weight_.clear();
   kernel_factor_.clear();
   pair_intact_.clear();
   for (std::size_t i = 0; i < n_owned_; ++i) {
@@ -361,6 +368,7 @@ PetscErrorCode SphShellSolver::BuildNeighbours(const ShellModel& model) {
       offsets_.push_back(offset);
       kernel_factor_.push_back(ShellKernelGradientFactor(r, h));
       mode_weight_.push_back(model.area[gi] * model.area[gj] * ShellKernel(r, h) / (r * r));
+      fit_weight_.push_back(model.area[gj] * ShellKernel(r, h));
       pair_intact_.push_back(1);
       BondRow(i)[kBondDoubles * k] = static_cast<double>(gj);
       BondRow(i)[kBondDoubles * k + 4] = 1.0;
@@ -375,31 +383,47 @@ PetscErrorCode SphShellSolver::BuildNeighbours(const ShellModel& model) {
 
 PetscErrorCode SphShellSolver::UpdateBondGradients(bool setup) {
   PetscFunctionBeginUser;
-  // Owned rows: g over the intact bonds (a particle whose intact bonds do not span its plane is
-  // detached: no gradients, no stress).
-  std::vector<Vector3> offsets, g;
-  std::vector<double> areas, factors;
+  // Owned rows: g over the intact bonds, the corrected gradient or, with quadratic gradients, the
+  // gradient of the quadratic fit where the neighbours determine it (a particle whose intact bonds
+  // do not span its plane is detached: no gradients, no stress).
+  std::vector<Vector3> offsets, g, fit;
+  std::vector<double> areas, factors, fit_weights;
+  double row_limit = 0.0;
   for (std::size_t i = 0; i < n_owned_; ++i) {
     const Vector3 e1 = VectorAt(tangent1_, i), e2 = VectorAt(tangent2_, i);
     offsets.clear();
     areas.clear();
     factors.clear();
+    fit_weights.clear();
     for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k) {
       if (!pair_intact_[k]) continue;
       offsets.push_back(offsets_[k]);
       areas.push_back(area_[neighbours_[k]]);
       factors.push_back(kernel_factor_[k]);
+      fit_weights.push_back(fit_weight_[k]);
     }
     g.assign(offsets.size(), Vector3::Zero());
     const bool spans = !offsets.empty() &&
                        CorrectedGradients(e1, e2, static_cast<int>(offsets.size()), offsets.data(),
                                           areas.data(), factors.data(), g.data());
+    if (spans && numerics_.quadratic_gradients) {
+      // After the set-up (bonds broken: a crack's edge) the fit is taken only where its vectors
+      // stay within the set-up's largest row bound, which the stable step was built for (with a
+      // margin, so that a support shaped like the one that set the bound, a corner, is not
+      // refused by a rounding).
+      fit.assign(offsets.size(), Vector3::Zero());
+      if (QuadraticFitGradients(e1, e2, static_cast<int>(offsets.size()), offsets.data(),
+                                fit_weights.data(), fit.data()) &&
+          (setup || GradientRowBound(fit, areas, area_[i]) <= (1.0 + 1e-9) * fit_row_limit_))
+        g.swap(fit);
+    }
     PetscCheck(spans || !setup, comm_, PETSC_ERR_USER_INPUT,
                "SPH shell: particle %ld at (%g, %g, %g) has %d neighbours that do not span its "
                "tangent plane (fewer than 3 particles across a part? refine the spacing)",
                global_index_[i], reference_[3 * i], reference_[3 * i + 1], reference_[3 * i + 2],
                static_cast<int>(offsets.size()));
     detached_[i] = spans ? 0 : 1;
+    if (setup && spans) row_limit = std::max(row_limit, GradientRowBound(g, areas, area_[i]));
     double* row = BondRow(i);
     std::size_t intact = 0;
     for (std::size_t k = neighbour_offsets_[i], slot = 0; k < neighbour_offsets_[i + 1];
@@ -409,6 +433,10 @@ PetscErrorCode SphShellSolver::UpdateBondGradients(bool setup) {
       for (int d = 0; d < 3; ++d) row[kBondDoubles * slot + 1 + d] = value[d];
       row[kBondDoubles * slot + 4] = pair_intact_[k] ? 1.0 : 0.0;
     }
+  }
+  if (setup) {
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &row_limit, 1, MPI_DOUBLE, MPI_MAX, comm_));
+    fit_row_limit_ = row_limit;
   }
   PetscCall(ExchangeGhosts(&bond_table_, kBondDoubles * max_bonds_));
   // Each pair's g_IJ from I's row and g_JI from J's (found by I's global index).
@@ -434,6 +462,33 @@ PetscErrorCode SphShellSolver::UpdateBondGradients(bool setup) {
     }
   }
   PetscFunctionReturn(0);
+}
+
+double SphShellSolver::GradientRowBound(const std::vector<Vector3>& g,
+                                        const std::vector<double>& areas, double area) {
+  Vector3 sum = Vector3::Zero();
+  double row = 0.0;
+  for (std::size_t j = 0; j < g.size(); ++j) {
+    sum += g[j];
+    row += std::sqrt(area / areas[j]) * g[j].norm();
+  }
+  return sum.norm() + row;
+}
+
+double SphShellSolver::MembraneFrequencyBound(std::size_t i) const {
+  // The membrane operator maps the displacements to the gradients F_K = sum_J (u_J - u_K) g_KJ;
+  // scaled by the areas (B = A^1/2 G A^-1/2) its norm bounds omega / c (the stiffness is at most
+  // E' t G^T A G, the mass rho t A), and |B|^2 <= |B|_1 |B|_inf. Particle I's row and column:
+  // |sum_J g_IJ| + sum_J (A_I / A_J)^1/2 |g_IJ| and |sum_J g_IJ| + sum_J (A_J / A_I)^1/2 |g_JI|.
+  Vector3 sum = Vector3::Zero();
+  double row = 0.0, column = 0.0;
+  for (std::size_t k = neighbour_offsets_[i]; k < neighbour_offsets_[i + 1]; ++k) {
+    const double ratio = std::sqrt(area_[i] / area_[neighbours_[k]]);
+    sum += g_ij_[k];
+    row += ratio * g_ij_[k].norm();
+    column += g_ji_[k].norm() / ratio;
+  }
+  return std::sqrt((sum.norm() + row) * (sum.norm() + column));
 }
 
 PetscErrorCode SphShellSolver::BreakBonds() {
@@ -631,15 +686,20 @@ PetscErrorCode SphShellSolver::ComputeForces(double time) {
       const double bending = 0.5 * (bending_i + part_bending_[part_[j]]) / 12.0;
       const double weight = mode_weight_[k];
       // The defect's part along the director is a bending mode: its stiffness is the bending
-      // stiffness over the spacing squared, not the membrane stiffness.
+      // stiffness over the spacing squared, not the membrane stiffness. (With quadratic
+      // gradients, along the pair's mean director, so that J's force from the pair is the
+      // opposite of I's.)
       const Vector3 defect = ModeControlDefect(gradient_i, MatrixAt(resultants_, base_j + 18),
                                                offsets_[k], VectorAt(position_, j) - x) -
                              reference_defect_[k];
-      const double normal_part = defect.dot(n);
+      const Vector3 mean_director =
+          numerics_.quadratic_gradients ? Vector3((n + VectorAt(director_, j)).normalized()) : n;
+      const double normal_part = defect.dot(mean_director);
       const double spacing_squared = 0.5 * (area_[i] + area_[j]);
       mode_force -=
-          weight * (numerics_.mode_control * membrane * (defect - normal_part * n) +
-                    numerics_.bending_mode_control * bending / spacing_squared * normal_part * n);
+          weight * (numerics_.mode_control * membrane * (defect - normal_part * mean_director) +
+                    numerics_.bending_mode_control * bending / spacing_squared * normal_part *
+                        mean_director);
       mode_director_force -=
           weight * numerics_.bending_mode_control * bending *
           (ModeControlDefect(director_gradient_i, MatrixAt(resultants_, base_j + 27), offsets_[k],

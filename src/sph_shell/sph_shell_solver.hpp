@@ -71,6 +71,11 @@ struct ShellNumerics {
   // A particle fails when the damage is 1 at this fraction of its points (0: never); its bonds
   // break (-sph_shell_failure_fraction).
   double failure_fraction = 1.0;
+  // The gradient vectors (-sph_shell_gradient): the corrected gradient (false), or the quadratic
+  // fit's where the neighbours determine it (true: exact for quadratic fields at edges too), with
+  // the stable step bounded by the membrane operator's largest frequency and the mode control's
+  // out-of-plane part along each pair's mean director.
+  bool quadratic_gradients = false;
 };
 
 // The energy budget [J] (global sums): kinetic + internal + mode_control - external_work
@@ -190,6 +195,13 @@ class SphShellSolver {
   PetscErrorCode UpdateBondGradients(bool setup);
   // Breaks the bonds of failed particles (then updates the gradients). Collective.
   PetscErrorCode BreakBonds();
+  // |sum_J g_J| + sum_J (A / A_J)^1/2 |g_J|: a particle's row of the area-scaled membrane
+  // operator (MembraneFrequencyBound), from its gradient vectors g and neighbours' areas.
+  static double GradientRowBound(const std::vector<Vector3>& g, const std::vector<double>& areas,
+                                 double area);
+  // A bound on the membrane operator's largest frequency near particle i, over the wave speed
+  // (the local Gershgorin estimate sqrt(row x column)).
+  double MembraneFrequencyBound(std::size_t i) const;
   double* BondRow(std::size_t particle) {
     return &bond_table_[static_cast<std::size_t>(5) * max_bonds_ * particle];
   }
@@ -234,7 +246,11 @@ class SphShellSolver {
   std::vector<Vector3> g_ij_, g_ji_, offsets_;
   std::vector<double> mode_weight_;    // c_IJ without the material stiffness: A_I A_J W / |X|^2
   std::vector<double> kernel_factor_;  // the kernel gradient factor F_IJ of each pair
-  std::vector<char> pair_intact_;      // 0 once the bond has broken
+  // The quadratic fit's weight of each pair, A_J W_IJ. (The corrected gradient's A_J |F_IJ|,
+  // which would leave a symmetric support's gradient as it is, weighs the farther neighbours
+  // more: a 40 x 8 strip rolled up by an end moment grew a zigzag along its edges.)
+  std::vector<double> fit_weight_;
+  std::vector<char> pair_intact_;  // 0 once the bond has broken
   // The mode-control defects of the reference configuration, per pair (the control acts on
   // their change: a curved shell at rest is force free).
   std::vector<Vector3> reference_defect_, reference_director_defect_;
@@ -257,6 +273,8 @@ class SphShellSolver {
   // Forces of the owned particles at the current configuration (internal, mode control,
   // external; 6 each: force, director force), and the previous step's for the energy.
   std::vector<double> internal_force_, mode_force_, external_force_;
+  // The largest gradient row bound of the set-up (GradientRowBound): the fit's limit after it.
+  double fit_row_limit_ = 0.0;
   double time_ = 0.0, dt_ = 0.0, stable_dt_ = 0.0, last_dt_ = 0.0, total_mass_ = 0.0;
   long steps_ = 0;
   ShellEnergies energies_;

@@ -26,13 +26,14 @@ struct SphRunResult {
   long owned_min = 0, broken = -1;
 };
 
-SphRunResult RunSphPlate(MPI_Comm comm) {
+SphRunResult RunSphPlate(MPI_Comm comm, const std::string& extra) {
   PushedOptions options(
       "-shell_plate_size 0.5,0.5 -shell_plate_cells 12,12 -shell_part_plate_thickness 0.005 "
       "-shell_initial_velocity 0,0,100 -material_steel_failure_d1 0.05 -shell_pressure 1e5 "
       "-shell_pressure_history exponential "
       "-shell_pressure_time 1e-4 -shell_bc_edge_xmin clamped -shell_bc_edge_xmax clamped "
-      "-shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped");
+      "-shell_bc_edge_ymin clamped -shell_bc_edge_ymax clamped " +
+      extra);
   SphRunResult result;
   undex::fem::ShellSettings settings;
   undex::sph_shell::ShellModel model;
@@ -56,13 +57,13 @@ SphRunResult RunSphPlate(MPI_Comm comm) {
   return result;
 }
 
-TEST(SphShellRanks, ElastoplasticPlateAgreesOnOneRankAndAllRanks) {
+void ExpectOneRankAndAllRanksAgree(const std::string& extra) {
   int rank = 0, size = 1;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  const SphRunResult all = RunSphPlate(PETSC_COMM_WORLD);
+  const SphRunResult all = RunSphPlate(PETSC_COMM_WORLD, extra);
   SphRunResult one;
-  if (rank == 0) one = RunSphPlate(PETSC_COMM_SELF);
+  if (rank == 0) one = RunSphPlate(PETSC_COMM_SELF, extra);
   MPI_Bcast(&one, sizeof(one), MPI_BYTE, 0, PETSC_COMM_WORLD);
   ASSERT_TRUE(std::isfinite(all.centre_deflection));
   EXPECT_GT(all.owned_min, 0);  // every rank holds part of the plate
@@ -78,8 +79,19 @@ TEST(SphShellRanks, ElastoplasticPlateAgreesOnOneRankAndAllRanks) {
   EXPECT_LT(relative(all.plastic_strain, one.plastic_strain), 1e-12);
   EXPECT_LT(relative(all.momentum[2], one.momentum[2]), 1e-12);
   PetscPrintf(PETSC_COMM_WORLD,
-              "SPH shell on %d ranks: centre %.12g m (1 rank %.12g), internal %.12g J (%.12g)\n",
-              size, all.centre_deflection, one.centre_deflection, all.internal, one.internal);
+              "SPH shell%s on %d ranks: centre %.12g m (1 rank %.12g), internal %.12g J (%.12g), "
+              "%ld bonds broken\n",
+              extra.c_str(), size, all.centre_deflection, one.centre_deflection, all.internal,
+              one.internal, all.broken);
+}
+
+TEST(SphShellRanks, ElastoplasticPlateAgreesOnOneRankAndAllRanks) {
+  ExpectOneRankAndAllRanksAgree("");
+}
+
+// The quadratic fit's gradients, rebuilt on each side of the cracks as the bonds break.
+TEST(SphShellRanks, QuadraticGradientsAgreeOnOneRankAndAllRanks) {
+  ExpectOneRankAndAllRanksAgree("-sph_shell_gradient quadratic");
 }
 
 }  // namespace

@@ -4,7 +4,8 @@ restarted with -restart ends exactly as a run never interrupted -- every frame o
 final checkpoint state (/shell or /sph_shell) and the summary figures bit for bit -- on 1 and on 2
 ranks. The FEM plate erodes (36 cells by the end) so the eroded flags, records and energies cross
 the restart too; the SPH plate's bonds break (146 by the end, from 0.71 ms), so its bond states
-and stress points' histories do."""
+and stress points' histories do, with the corrected and with the quadratic-fit gradients (the
+latter rebuilt at the cracks after the restart)."""
 import json
 import os
 import shutil
@@ -34,9 +35,13 @@ def read_h5(path):
 
 
 failures = 0
-for model, n_ranks in (("fem", 1), ("fem", 2), ("sph", 1), ("sph", 2)):
+# (sph-quadratic: the SPH shell's quadratic-fit gradients, rebuilt at the cracks after the restart)
+for model, n_ranks in (("fem", 1), ("fem", 2), ("sph", 1), ("sph", 2), ("sph-quadratic", 1),
+                       ("sph-quadratic", 2)):
     base = f"shell_restart_{model}_np{n_ranks}"
-    options = scene + ["-cpl_structure", model]
+    options = scene + ["-cpl_structure", model.split("-")[0]]
+    if model == "sph-quadratic":
+        options += ["-sph_shell_gradient", "quadratic"]
     whole, killed = base + "_whole", base + "_killed"
     for directory in (whole, killed):
         shutil.rmtree(directory, ignore_errors=True)

@@ -31,8 +31,10 @@ struct SphPlate {
   double rigidity = 0.0;  // D = E t^3 / (12 (1 - nu^2))
 };
 
+// (UNDEX_SPH_SHELL_OPTIONS, if set, is appended: other numerics for the docs' figures.)
 void MakePlate(const std::string& options, SphPlate* plate) {
-  PushedOptions pushed(options);
+  const char* extra = std::getenv("UNDEX_SPH_SHELL_OPTIONS");
+  PushedOptions pushed(options + " " + (extra ? extra : ""));
   ASSERT_EQ(undex::fem::ReadShellStructure(PETSC_COMM_WORLD, &plate->settings), 0);
   ASSERT_EQ(undex::BuildSphShellModel(PETSC_COMM_WORLD, plate->settings, &plate->model), 0);
   ASSERT_EQ(undex::ReadSphShellNumerics(PETSC_COMM_WORLD, plate->settings, &plate->numerics), 0);
@@ -55,12 +57,10 @@ double StaticDeflection(const std::string& condition, int cells, double q, doubl
   SphPlate plate;
   const double omega_guess = 100.0;  // replaced below
   (void)omega_guess;
-  MakePlate(
-      "-shell_plate_cells " + std::to_string(cells) + "," + std::to_string(cells) +
-          " -shell_part_plate_thickness 0.01 -material_steel_model elastic " +
-          (std::getenv("UNDEX_SPH_SHELL_OPTIONS") ? std::getenv("UNDEX_SPH_SHELL_OPTIONS") : "") +
-          EdgeConditions(condition),
-      &plate);
+  MakePlate("-shell_plate_cells " + std::to_string(cells) + "," + std::to_string(cells) +
+                " -shell_part_plate_thickness 0.01 -material_steel_model elastic " +
+                EdgeConditions(condition),
+            &plate);
   const double a = plate.settings.plate.size[0];
   const double areal_mass = plate.settings.material.density * plate.settings.thickness;
   const double lambda = condition == "clamped" ? 35.99 : 2.0 * kPi * kPi;
@@ -156,9 +156,6 @@ TEST(SphShell, SimplySupportedFirstFrequencyConverges) {
   EXPECT_LT(std::fabs(errors.back()), 0.5 * std::fabs(errors.front()));
 }
 
-// A cantilever strip (L = 1 m, b = 0.1 m, t = 0.05 m, nu = 0) under an end moment
-// M = 2 pi E I / L rolls into a full circle: the tip returns to the root. The moment ramps over
-// 10 increments with dynamic relaxation; the strip's edges hold uy, rx, rz (a planar test).
 // cases/plate_impulse (a clamped 0.5 m, 5 mm mild-steel plate given 50 m/s) on the same 24 x 24
 // cells: the SPH shell's peak and final centre deflections within 5% of the FEM shell's.
 // Peak and final centre deflections of the SPH shell and of the FEM shell under the same options.
@@ -311,31 +308,35 @@ double SphRoofRatio(int cells) {
 
 TEST(SphShell, ScordelisLoRoofFromAGmshMeshConverges) {
   std::vector<double> errors;
-  for (int cells : {8, 16}) {
+  // (Other levels: UNDEX_SPH_ROOF_CELLS, one level, no asserts on convergence.)
+  std::vector<int> levels = {8, 16};
+  if (std::getenv("UNDEX_SPH_ROOF_CELLS"))
+    levels = {std::atoi(std::getenv("UNDEX_SPH_ROOF_CELLS"))};
+  for (int cells : levels) {
     const double ratio = SphRoofRatio(cells);
     errors.push_back(ratio - 1.0);
     PetscPrintf(PETSC_COMM_WORLD, "SPH Scordelis-Lo %dx%d: w_A / 0.3024 = %.4f\n", cells, cells,
                 ratio);
   }
+  if (errors.size() < 2) return;
   // Too soft on coarse meshes, the error falls by more than half per halving of the spacing.
   EXPECT_LT(std::fabs(errors[1]), 0.5 * std::fabs(errors[0]));
   EXPECT_LT(std::fabs(errors[1]), 0.2);
 }
 
-// Disabled: the SPH shell does not meet 3% yet (docs/verification.md: 4.0 / 9.7 / 11.9% of L at
-// 20x2 / 20x4 / 40x4 particles' cells); run with --gtest_also_run_disabled_tests.
-TEST(SphShell, DISABLED_CantileverUnderEndMomentRollsIntoFullCircle) {
+// A cantilever strip (L = 1, b = 0.1, t = 0.05, nu = 0, its long edges held by symmetry: uy,
+// rx, rz) under an end moment 2 pi EI / L, applied over 10 increments and held (damping 300/s):
+// the exact answer is a full circle, the tip back at the root. Returns the tip's distance from
+// (0, 0) over L. Options: the gradient and any UNDEX_SPH_SHELL_OPTIONS; UNDEX_SPH_CANTILEVER_ANGLE
+// sets another tip rotation (the distance is then from the exact circle's tip).
+double CantileverTipError(const std::string& cells, const std::string& options) {
   SphPlate plate;
   MakePlate(
-      "-shell_plate_size 1,0.1 -shell_plate_cells " +
-          std::string(std::getenv("UNDEX_SPH_CANTILEVER_CELLS")
-                          ? std::getenv("UNDEX_SPH_CANTILEVER_CELLS")
-                          : "20,4") +
+      "-shell_plate_size 1,0.1 -shell_plate_cells " + cells +
           " -shell_part_plate_thickness 0.05 "
           "-material_steel_model elastic -material_steel_nu 0 -shell_monitor_point 1,0,0 "
           "-shell_bc_edge_xmin clamped -shell_bc_edge_ymin uy,rx,rz -shell_bc_edge_ymax uy,rx,rz " +
-          std::string(
-              std::getenv("UNDEX_SPH_SHELL_OPTIONS") ? std::getenv("UNDEX_SPH_SHELL_OPTIONS") : ""),
+          options,
       &plate);
   const double length = 1.0, width = 0.1, t = plate.settings.thickness;
   const double bending_stiffness =
@@ -346,7 +347,7 @@ TEST(SphShell, DISABLED_CantileverUnderEndMomentRollsIntoFullCircle) {
                moment = angle * bending_stiffness / length;
   plate.model.damping = 300.0;
   undex::sph_shell::SphShellSolver solver;
-  ASSERT_EQ(solver.Setup(PETSC_COMM_WORLD, plate.model, plate.numerics), 0);
+  if (solver.Setup(PETSC_COMM_WORLD, plate.model, plate.numerics)) return NAN;
   // The tip particles share the moment by their areas.
   double tip_area = 0.0;
   for (long i = 0; i < plate.model.n_particles(); ++i)
@@ -361,21 +362,40 @@ TEST(SphShell, DISABLED_CantileverUnderEndMomentRollsIntoFullCircle) {
         moments[3 * i + 1] = -fraction * moment * plate.model.area[g] / tip_area;
     }
     solver.SetOwnedPointMoments(moments);
-    ASSERT_EQ(solver.Run(step * 0.015, -1, false), 0);
+    if (solver.Run(step * 0.015, -1, false)) return NAN;
   }
   const auto& tip = solver.monitor_displacements().back();
   const double tip_x = length + tip[0], tip_z = tip[2];
   const double radius = length / angle;
-  const double error =
-      std::hypot(tip_x - radius * std::sin(angle), tip_z - radius * (1.0 - std::cos(angle))) /
-      length;
-  PetscPrintf(PETSC_COMM_WORLD, "tip rotation %.4g: uz %.6g, exact %.6g\n", angle, tip_z,
-              radius * (1.0 - std::cos(angle)));
   PetscPrintf(PETSC_COMM_WORLD,
-              "SPH cantilever end moment (tip rotation 2 pi): tip (%.4f, %.4f), exact (0, 0), "
-              "error %.3g%% of L\n",
-              tip_x, tip_z, 100.0 * error);
-  EXPECT_LT(error, 0.03);
+              "SPH cantilever %s %s, tip rotation %.4g: tip (%.4f, %.6f), exact (%.4f, %.6f)\n",
+              cells.c_str(), options.c_str(), angle, tip_x, tip_z, radius * std::sin(angle),
+              radius * (1.0 - std::cos(angle)));
+  return std::hypot(tip_x - radius * std::sin(angle), tip_z - radius * (1.0 - std::cos(angle))) /
+         length;
+}
+
+// With the quadratic fit's gradients the strip rolls up within 3% at 40 x 4 cells and the error
+// falls by more than half from 20 x 2 (3 particles across, the fewest allowed). With the default
+// corrected gradients the mode control resists the bending at the strip's one-sided edges
+// (docs/verification.md: 4.0 / 9.7 / 11.9% of L at 20 x 2 / 20 x 4 / 40 x 4).
+TEST(SphShell, CantileverWithQuadraticGradientsRollsIntoFullCircle) {
+  const double coarse = CantileverTipError("20,2", "-sph_shell_gradient quadratic");
+  const double fine = CantileverTipError("40,4", "-sph_shell_gradient quadratic");
+  PetscPrintf(PETSC_COMM_WORLD,
+              "SPH cantilever, quadratic gradients: tip error %.3g / %.3g%% of L\n", 100.0 * coarse,
+              100.0 * fine);
+  EXPECT_LT(fine, 0.03);
+  EXPECT_LT(fine, 0.5 * coarse);
+}
+
+// Other levels and the default gradient, for the docs: UNDEX_SPH_CANTILEVER_CELLS (and
+// UNDEX_SPH_SHELL_OPTIONS); run with --gtest_also_run_disabled_tests.
+TEST(SphShell, DISABLED_CantileverAtOneLevel) {
+  const char* cells = std::getenv("UNDEX_SPH_CANTILEVER_CELLS");
+  const double error = CantileverTipError(cells ? cells : "20,4", "");
+  PetscPrintf(PETSC_COMM_WORLD, "SPH cantilever: tip error %.3g%% of L\n", 100.0 * error);
+  EXPECT_TRUE(std::isfinite(error));
 }
 
 }  // namespace
