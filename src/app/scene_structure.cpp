@@ -59,7 +59,14 @@ PetscErrorCode ReadCouplingOptions(MPI_Comm comm, CouplingOptions* options) {
                                     "cells carry the interface particles; the others are dry, "
                                     "behind the wetted face; default: every part)",
                                     nullptr, part_names, &n_part_names, &parts_given));
+  PetscCall(PetscOptionsReal("-energy_limit",
+                             "Stop as unstable when the coupled energy has changed by more than "
+                             "this fraction of its initial value (0: never)",
+                             nullptr, options->energy_limit, &options->energy_limit, nullptr));
   PetscOptionsEnd();
+  PetscCheck(options->energy_limit >= 0.0, comm, PETSC_ERR_USER_INPUT,
+             "-cpl_energy_limit = %g is not allowed: must be >= 0 (0: never)",
+             options->energy_limit);
   PetscBool parts_named = PETSC_FALSE;
   PetscCall(PetscOptionsHasName(nullptr, "cpl_", "-wetted_parts", &parts_named));
   PetscCheck(!parts_named || (parts_given && n_part_names > 0), comm, PETSC_ERR_USER_INPUT,
@@ -465,6 +472,42 @@ PetscErrorCode SceneStructure::Balance(const sph::FluidSolver& fluid,
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode SceneStructure::CheckEnergy(const sph::FluidSolver& fluid) const {
+  PetscFunctionBeginUser;
+  const double change =
+      std::abs(energy_.back() - initial_energy_) / std::max(std::abs(initial_energy_), 1e-300);
+  if (!(options_.energy_limit > 0.0) || !(change > options_.energy_limit)) PetscFunctionReturn(0);
+  // Where: the fluid particle of the highest pressure (the lowest id among equals).
+  const sph::Particles& p = fluid.particles();
+  struct {
+    double pressure;
+    int rank;
+  } mine = {-std::numeric_limits<double>::infinity(), 0}, best;
+  std::size_t worst = 0;
+  for (std::size_t i = 0; i < fluid.n_fluid_owned(); ++i)
+    if (p.pressure[i] > mine.pressure) {
+      mine.pressure = p.pressure[i];
+      worst = i;
+    }
+  PetscCallMPI(MPI_Comm_rank(comm_, &mine.rank));
+  PetscCallMPI(MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_));
+  double where[4] = {0.0, 0.0, 0.0, 0.0};
+  if (mine.rank == best.rank && fluid.n_fluid_owned() > 0) {
+    where[0] = static_cast<double>(p.id[worst]);
+    where[1] = p.x[worst];
+    where[2] = p.y[worst];
+    where[3] = p.z[worst];
+  }
+  PetscCallMPI(MPI_Bcast(where, 4, MPI_DOUBLE, best.rank, comm_));
+  SETERRQ(comm_, PETSC_ERR_NOT_CONVERGED,
+          "unstable at t = %g: the coupled energy has changed by %.3g of its initial value, above "
+          "-cpl_energy_limit = %g; the highest pressure, %g Pa, is at fluid particle %lld at (%g, "
+          "%g, %g); the last good checkpoint is kept (a plate light against the water's added "
+          "mass: refine the fluid, or see docs/theory/coupling.md, \"Added mass\")",
+          fluid.time(), change, options_.energy_limit, best.pressure,
+          static_cast<long long>(where[0]), where[1], where[2], where[3]);
+}
+
 PetscErrorCode SceneStructure::Record(const sph::FluidSolver& fluid) {
   std::array<double, 3> force, momentum;
   double energy = 0.0;
@@ -503,6 +546,7 @@ PetscErrorCode SceneStructure::Record(const sph::FluidSolver& fluid) {
   fluid_energy_.push_back(fluid_energy);
   structure_energy_.push_back(structure_energy);
   last_fluid_energy_ = energy;
+  PetscCall(CheckEnergy(fluid));
   if (moving()) {
     largest_momentum_error_ =
         std::max(largest_momentum_error_, std::abs(momentum[2] - initial_momentum_[2]));

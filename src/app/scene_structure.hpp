@@ -47,6 +47,9 @@ struct CouplingOptions {
   // -cpl_wetted_parts: the shell parts the fluid wets (their cells carry the interface particles
   // and make the plate); the other parts are dry, behind it. Empty: every part.
   std::vector<std::string> wetted_parts;
+  // -cpl_energy_limit: a run whose coupled energy has changed by more than this fraction of its
+  // initial value has gone unstable and stops (0: never).
+  double energy_limit = 0.25;
 };
 
 // Reads the -cpl_* options; errors name the option and the limit. Collective.
@@ -72,7 +75,8 @@ class SceneStructure {
   // Whether the fluid-wall pairs act along the wall's normal (-cpl_pair_force): the fluid solver
   // must be told before its set-up (FluidSolver::SetWallPairsAlongNormal).
   bool wall_pairs_along_normal() const;
-  // After each fluid step: one row of the history. Collective.
+  // After each fluid step: one row of the history; stops the run as unstable (CheckEnergy).
+  // Collective.
   PetscErrorCode Record(const sph::FluidSolver& fluid);
   // Writes DIR/structure.csv (the whole history) and adds the structure's figures, its budget
   // and the coupled momentum and energy balance to summary.json's objects; prints them on rank
@@ -97,6 +101,9 @@ class SceneStructure {
   io::FieldWriter::CompanionGrid FieldGrid(std::function<double()> time) const;
 
  private:
+  // The coupled energy's change since the start against -cpl_energy_limit: beyond it, an error
+  // naming the time, the change and the fluid particle of the highest pressure. Collective.
+  PetscErrorCode CheckEnergy(const sph::FluidSolver& fluid) const;
   // Every shell cell in the plate's (u, v) plane with its eroded flag, on every rank; and the
   // petals about the charge's axis from them (fem/hole_figures.hpp). Collective / not.
   PetscErrorCode GatherPlaneCells(std::vector<double>* cell_data) const;

@@ -2,12 +2,18 @@
 """A run that goes unstable (a strong shock tube without artificial viscosity) stops with exit
 status 1 and one error line naming the particle, its position, the step and the time, and keeps
 its last good checkpoint: finite fields, written before the failure, from which a run with
-viscosity restored continues to its end."""
+viscosity restored continues to its end. A coupled run that goes unstable while staying finite
+(100 g of TNT on a 2 mm plate at 8 mm particles: the plate light against the water's added mass,
+the energy growing a thousandfold by 0.4 ms) stops once its coupled energy has changed by more
+than -cpl_energy_limit, naming the time and the particle of the highest pressure, and keeps the
+checkpoint before."""
 import math
+import os
 import re
 import shutil
 import sys
 
+import h5py
 import numpy as np
 
 from _scenario_common import parse_arguments, read_particles, run_undex
@@ -42,4 +48,28 @@ if not (finite and step < failure_step and time < failure_time):
 run_undex(args, 1, tube + ["-restart", directory])
 _, final_time, _ = read_particles(directory)
 print(f"restarted with viscosity: reached t = {final_time}")
-sys.exit(0 if math.isclose(final_time, 0.006, rel_tol=1e-9) else 1)
+if not math.isclose(final_time, 0.006, rel_tol=1e-9):
+    sys.exit(1)
+
+coupled = "unstable_coupled"
+shutil.rmtree(coupled, ignore_errors=True)
+light = ["-options_file", os.path.join(args.source_dir, "cases", "plate_contact", "case.yaml"),
+         "-charge_mass", "0.1", "-shell_part_plate_thickness", "0.002", "-sph_dx", "0.008",
+         "-sph_sponge_width", "0.04", "-end_time", "4e-4", "-checkpoint_interval", "5e-6",
+         "-output_dir", coupled]
+crash = run_undex(args, 1, light, expect_success=False)
+errors = [line for line in (crash.stdout + crash.stderr).splitlines()
+          if line.startswith("undex: error:")]
+pattern = (r"^undex: error: unstable at t = ([0-9.e+-]+): the coupled energy has changed by "
+           r"([0-9.e+-]+) of its initial value, above -cpl_energy_limit = 0.25; the highest "
+           r"pressure, .* Pa, is at fluid particle \d+ at \(.*\); the last good checkpoint is kept")
+match = re.match(pattern, errors[0]) if len(errors) == 1 else None
+if crash.returncode != 1 or not match:
+    print("coupled: expected exit 1 and one instability line, got", crash.returncode, errors)
+    sys.exit(1)
+failure_time, change = float(match.group(1)), float(match.group(2))
+with h5py.File(os.path.join(coupled, "checkpoint.h5"), "r") as checkpoint:
+    kept = float(checkpoint.attrs["time"])
+print(f"coupled: stopped at t = {failure_time:.4g} with the energy changed by {change:.3g}; "
+      f"checkpoint at t = {kept:.4g}")
+sys.exit(0 if 0.25 < change < 1.0 and kept < failure_time < 2e-5 else 1)
