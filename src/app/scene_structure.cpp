@@ -500,12 +500,12 @@ PetscErrorCode SceneStructure::CheckEnergy(const sph::FluidSolver& fluid) const 
   }
   PetscCallMPI(MPI_Bcast(where, 4, MPI_DOUBLE, best.rank, comm_));
   SETERRQ(comm_, PETSC_ERR_NOT_CONVERGED,
-          "unstable at t = %g: the coupled energy has changed by %.3g of its initial value, above "
-          "-cpl_energy_limit = %g; the highest pressure, %g Pa, is at fluid particle %lld at (%g, "
-          "%g, %g); the last good checkpoint is kept (a plate light against the water's added "
-          "mass: refine the fluid, or see docs/theory/coupling.md, \"Added mass\")",
-          fluid.time(), change, options_.energy_limit, best.pressure,
-          static_cast<long long>(where[0]), where[1], where[2], where[3]);
+          "unstable at step %ld, t = %g: the coupled energy has changed by %.3g of its initial "
+          "value, above -cpl_energy_limit = %g; fluid particle %lld at (%g, %g, %g) has the "
+          "highest pressure, %g Pa; the last good checkpoint is kept (a plate light against the "
+          "water's added mass: refine the fluid, or see docs/theory/coupling.md, \"Added mass\")",
+          fluid.step_count(), fluid.time(), change, options_.energy_limit,
+          static_cast<long long>(where[0]), where[1], where[2], where[3], best.pressure);
 }
 
 PetscErrorCode SceneStructure::Record(const sph::FluidSolver& fluid) {

@@ -325,6 +325,10 @@ PetscErrorCode ReadSphShellNumerics(MPI_Comm comm, const fem::ShellSettings& set
   PetscCheck(
       numerics->mode_control >= 0.0 && numerics->mode_control <= 10.0, comm, PETSC_ERR_USER_INPUT,
       "-sph_shell_mode_control = %g is not allowed: must be in [0, 10]", numerics->mode_control);
+  PetscCheck(numerics->bending_mode_control >= 0.0 && numerics->bending_mode_control <= 10.0, comm,
+             PETSC_ERR_USER_INPUT,
+             "-sph_shell_bending_mode_control = %g is not allowed: must be in [0, 10]",
+             numerics->bending_mode_control);
   PetscCheck(
       numerics->shear_alpha >= 0.0 && numerics->shear_alpha <= 100.0, comm, PETSC_ERR_USER_INPUT,
       "-sph_shell_shear_alpha = %g is not allowed: must be in [0, 100]", numerics->shear_alpha);

@@ -60,9 +60,10 @@ light = ["-options_file", os.path.join(args.source_dir, "cases", "plate_contact"
 crash = run_undex(args, 1, light, expect_success=False)
 errors = [line for line in (crash.stdout + crash.stderr).splitlines()
           if line.startswith("undex: error:")]
-pattern = (r"^undex: error: unstable at t = ([0-9.e+-]+): the coupled energy has changed by "
-           r"([0-9.e+-]+) of its initial value, above -cpl_energy_limit = 0.25; the highest "
-           r"pressure, .* Pa, is at fluid particle \d+ at \(.*\); the last good checkpoint is kept")
+pattern = (r"^undex: error: unstable at step \d+, t = ([0-9.e+-]+): the coupled energy has "
+           r"changed by ([0-9.e+-]+) of its initial value, above -cpl_energy_limit = 0.25; fluid "
+           r"particle \d+ at \(.*\) has the highest pressure, .* Pa; the last good checkpoint is "
+           r"kept")
 match = re.match(pattern, errors[0]) if len(errors) == 1 else None
 if crash.returncode != 1 or not match:
     print("coupled: expected exit 1 and one instability line, got", crash.returncode, errors)

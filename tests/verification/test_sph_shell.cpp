@@ -378,7 +378,8 @@ double CantileverTipError(const std::string& cells, const std::string& options) 
 // With the quadratic fit's gradients the strip rolls up within 3% at 40 x 4 cells and the error
 // falls by more than half from 20 x 2 (3 particles across, the fewest allowed). With the default
 // corrected gradients the mode control resists the bending at the strip's one-sided edges
-// (docs/verification.md: 4.0 / 9.7 / 11.9% of L at 20 x 2 / 20 x 4 / 40 x 4).
+// (docs/verification.md: 4.0 / 9.7 / 11.9% of L at 20 x 2 / 20 x 4 / 40 x 4). (At 80 x 8, the
+// thickness four spacings, either gradient stops unstable two thirds of the way.)
 TEST(SphShell, CantileverWithQuadraticGradientsRollsIntoFullCircle) {
   const double coarse = CantileverTipError("20,2", "-sph_shell_gradient quadratic");
   const double fine = CantileverTipError("40,4", "-sph_shell_gradient quadratic");
