@@ -24,16 +24,23 @@ shutil.rmtree(directory, ignore_errors=True)
 tube = ["-scene", "shock_tube", "-shock_tube_n_left", "100", "-shock_tube_left", "1,0,1000",
         "-shock_tube_right", "1,0,0.001", "-sph_cfl", "0.9", "-sph_density", "continuity",
         "-checkpoint_interval", "0.0005", "-output_dir", directory, "-end_time", "0.006"]
-crash = run_undex(args, 1, tube + ["-sph_av_alpha", "0", "-sph_av_beta", "0"],
-                  expect_success=False)
-errors = [line for line in (crash.stdout + crash.stderr).splitlines()
-          if line.startswith("undex: error:")]
-pattern = (r"^undex: error: unstable at step (\d+), t = ([0-9.e+-]+): particle \d+ at \(.*\) "
-           r"has .*; the last good checkpoint is kept$")
-match = re.match(pattern, errors[0]) if len(errors) == 1 else None
-if crash.returncode != 1 or not match:
-    print("expected exit 1 and one instability line, got", crash.returncode, errors)
-    sys.exit(1)
+
+
+def instability_line(options, pattern, what):
+    """Runs undex expecting exit 1 and exactly one error line matching pattern: its match."""
+    crash = run_undex(args, 1, options, expect_success=False)
+    errors = [line for line in (crash.stdout + crash.stderr).splitlines()
+              if line.startswith("undex: error:")]
+    match = re.match(pattern, errors[0]) if len(errors) == 1 else None
+    if crash.returncode != 1 or not match:
+        print(f"{what}: expected exit 1 and one instability line, got", crash.returncode, errors)
+        sys.exit(1)
+    return match
+
+
+match = instability_line(tube + ["-sph_av_alpha", "0", "-sph_av_beta", "0"],
+                         r"^undex: error: unstable at step (\d+), t = ([0-9.e+-]+): particle \d+ "
+                         r"at \(.*\) has .*; the last good checkpoint is kept$", "shock tube")
 failure_step, failure_time = int(match.group(1)), float(match.group(2))
 fields, time, step = read_particles(directory)
 # The physical state must be finite (other fields, e.g. a lighting time, may be +inf by design).
@@ -57,17 +64,10 @@ light = ["-options_file", os.path.join(args.source_dir, "cases", "plate_contact"
          "-charge_mass", "0.1", "-shell_part_plate_thickness", "0.002", "-sph_dx", "0.008",
          "-sph_sponge_width", "0.04", "-end_time", "4e-4", "-checkpoint_interval", "5e-6",
          "-output_dir", coupled]
-crash = run_undex(args, 1, light, expect_success=False)
-errors = [line for line in (crash.stdout + crash.stderr).splitlines()
-          if line.startswith("undex: error:")]
-pattern = (r"^undex: error: unstable at step \d+, t = ([0-9.e+-]+): the coupled energy has "
-           r"changed by ([0-9.e+-]+) of its initial value, above -cpl_energy_limit = 0.25; fluid "
-           r"particle \d+ at \(.*\) has the highest pressure, .* Pa; the last good checkpoint is "
-           r"kept")
-match = re.match(pattern, errors[0]) if len(errors) == 1 else None
-if crash.returncode != 1 or not match:
-    print("coupled: expected exit 1 and one instability line, got", crash.returncode, errors)
-    sys.exit(1)
+match = instability_line(light, r"^undex: error: unstable at step \d+, t = ([0-9.e+-]+): the "
+                         r"coupled energy has changed by ([0-9.e+-]+) of its initial value, above "
+                         r"-cpl_energy_limit = 0.25; fluid particle \d+ at \(.*\) has the "
+                         r"highest pressure, .* Pa; the last good checkpoint is kept", "coupled")
 failure_time, change = float(match.group(1)), float(match.group(2))
 with h5py.File(os.path.join(coupled, "checkpoint.h5"), "r") as checkpoint:
     kept = float(checkpoint.attrs["time"])
