@@ -423,7 +423,8 @@ PetscErrorCode SphShellSolver::UpdateBondGradients(bool setup) {
                global_index_[i], reference_[3 * i], reference_[3 * i + 1], reference_[3 * i + 2],
                static_cast<int>(offsets.size()));
     detached_[i] = spans ? 0 : 1;
-    if (setup && spans) row_limit = std::max(row_limit, GradientRowBound(g, areas, area_[i]));
+    if (setup && spans && numerics_.quadratic_gradients)
+      row_limit = std::max(row_limit, GradientRowBound(g, areas, area_[i]));
     double* row = BondRow(i);
     std::size_t intact = 0;
     for (std::size_t k = neighbour_offsets_[i], slot = 0; k < neighbour_offsets_[i + 1];
