@@ -472,12 +472,16 @@ PetscErrorCode SceneStructure::Balance(const sph::FluidSolver& fluid,
   PetscFunctionReturn(0);
 }
 
+double SceneStructure::EnergyChangeRelative(double energy) const {
+  return (energy - initial_energy_) / std::max(std::abs(initial_energy_), 1e-300);
+}
+
 PetscErrorCode SceneStructure::CheckEnergy(const sph::FluidSolver& fluid) const {
   PetscFunctionBeginUser;
-  const double change =
-      std::abs(energy_.back() - initial_energy_) / std::max(std::abs(initial_energy_), 1e-300);
+  const double change = std::abs(EnergyChangeRelative(energy_.back()));
   if (!(options_.energy_limit > 0.0) || !(change > options_.energy_limit)) PetscFunctionReturn(0);
-  // Where: the fluid particle of the highest pressure (the lowest id among equals).
+  // Where: the fluid particle of the highest pressure (among equals, the first owned one of the
+  // lowest rank).
   const sph::Particles& p = fluid.particles();
   struct {
     double pressure;
@@ -1008,8 +1012,7 @@ PetscErrorCode SceneStructure::Summarise(const sph::FluidSolver& fluid, const Fl
   io::Json coupled = io::Json::Object();
   coupled.Set("energy_initial", initial_energy_)
       .Set("energy_final", energy)
-      .Set("energy_change_relative",
-           (energy - initial_energy_) / std::max(std::abs(initial_energy_), 1e-300))
+      .Set("energy_change_relative", EnergyChangeRelative(energy))
       .Set("largest_energy_change_relative",
            largest_energy_change / std::max(std::abs(initial_energy_), 1e-300))
       .Set("interface_compression_work", fluid.interface_compression_work());

@@ -104,6 +104,8 @@ class SceneStructure {
   // The coupled energy's change since the start against -cpl_energy_limit: beyond it, an error
   // naming the time, the change and the fluid particle of the highest pressure. Collective.
   PetscErrorCode CheckEnergy(const sph::FluidSolver& fluid) const;
+  // (energy - initial) / |initial|: the coupled energy's change, relative.
+  double EnergyChangeRelative(double energy) const;
   // Every shell cell in the plate's (u, v) plane with its eroded flag, on every rank; and the
   // petals about the charge's axis from them (fem/hole_figures.hpp). Collective / not.
   PetscErrorCode GatherPlaneCells(std::vector<double>* cell_data) const;
